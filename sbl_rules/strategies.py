@@ -1,0 +1,201 @@
+"""Hypothesis strategies for the rule language: public API for property tests.
+
+Users test their own invariants over SBL models with these; the project's own
+property tests use nothing else. Every strategy draws from a small pool of
+feature names by default, so that generated clauses share features and the
+interesting interactions (a feature both tested and negated) are common.
+
+>>> from hypothesis import given
+>>> @given(condition_clauses())
+... def test_not_not(clause):
+...     assert Not(Not(clause)) == clause
+
+See ``docs/testing.md`` for the full list with examples.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from hypothesis import strategies as st
+
+from .ast import And, Clause, Condition, Not, Or, Prediction, Value
+from .model import FORMAT_VERSION, Provenance, Rule, WorldModel
+from .observation import FeatureState, Observation
+from .ops import Op
+
+__all__ = [
+    "ACTIONS",
+    "FEATURES",
+    "SENSORS",
+    "abstract_rules",
+    "actions",
+    "complementary_pairs",
+    "condition_clauses",
+    "conditions",
+    "feature_names",
+    "feature_states",
+    "observations",
+    "operators",
+    "prediction_clauses",
+    "predictions",
+    "rule_ids",
+    "rules",
+    "values",
+    "world_models",
+]
+
+FEATURES: tuple[str, ...] = ("RedWall", "BlueWall", "GreenWall", "YellowWall", "WhiteFloor")
+"""The default pool of visual feature names, the paper's box."""
+
+SENSORS: tuple[str, ...] = ("Range",)
+"""The default pool of scalar sensor names."""
+
+ACTIONS: tuple[str, ...] = ("FORWARD", "BACKWARD", "LEFT", "RIGHT")
+"""The default pool of action labels."""
+
+
+def operators(families: Sequence[str] | None = None) -> st.SearchStrategy[Op]:
+    """Any operator, or only those of the given families (``presence``, ``size``, ``x``, ``y``)."""
+    ops = [op for op in Op if families is None or op.family in families]
+    return st.sampled_from(ops)
+
+
+def feature_names(pool: Sequence[str] = FEATURES + SENSORS) -> st.SearchStrategy[str]:
+    """A feature or sensor name from ``pool``."""
+    return st.sampled_from(tuple(pool))
+
+
+def values(low: int = -50, high: int = 400) -> st.SearchStrategy[Value]:
+    """A comparison value: an integer, or a float with one or two decimals."""
+    ints = st.integers(low, high)
+    floats = st.integers(low * 100, high * 100).map(lambda n: n / 100)
+    return st.one_of(ints, floats)
+
+
+def conditions(pool: Sequence[str] = FEATURES + SENSORS) -> st.SearchStrategy[Condition]:
+    """A condition atom ``(feature, op, value)``."""
+    return st.builds(Condition, feature_names(pool), operators(), values())
+
+
+def predictions(pool: Sequence[str] = FEATURES + SENSORS, with_values: bool = True) -> st.SearchStrategy[Prediction]:
+    """A prediction atom ``(feature, op)``, sometimes with a value (Rules 8, 9)."""
+    bare = st.builds(Prediction, feature_names(pool), operators())
+    if not with_values:
+        return bare
+    valued = st.builds(Prediction, feature_names(pool), operators(), values())
+    return st.one_of(bare, bare, valued)
+
+
+def _clauses(atoms: st.SearchStrategy[Clause], max_leaves: int) -> st.SearchStrategy[Clause]:
+    def extend(children: st.SearchStrategy[Clause]) -> st.SearchStrategy[Clause]:
+        many = st.lists(children, min_size=2, max_size=3)
+        return st.one_of(
+            children.map(Not),
+            many.map(lambda xs: And(*xs)),
+            many.map(lambda xs: Or(*xs)),
+        )
+
+    return st.recursive(atoms, extend, max_leaves=max_leaves)
+
+
+def condition_clauses(pool: Sequence[str] = FEATURES + SENSORS, max_leaves: int = 6) -> st.SearchStrategy[Clause]:
+    """A condition clause of AND, OR and NOT over :func:`conditions`."""
+    return _clauses(conditions(pool), max_leaves)
+
+
+def prediction_clauses(pool: Sequence[str] = FEATURES + SENSORS, max_leaves: int = 4) -> st.SearchStrategy[Clause]:
+    """A prediction clause of AND, OR and NOT over :func:`predictions`."""
+    return _clauses(predictions(pool), max_leaves)
+
+
+def feature_states(low: int = 0, high: int = 400) -> st.SearchStrategy[FeatureState]:
+    """The attributes of a present feature, integers in ``[low, high]``."""
+    coord = st.integers(low, high)
+    return st.builds(FeatureState, coord, coord, coord)
+
+
+def observations(
+    features: Sequence[str] = FEATURES, sensors: Sequence[str] = SENSORS, high: int = 400
+) -> st.SearchStrategy[Observation]:
+    """An observation over the pools: each feature present or absent, each sensor read."""
+    feats = st.dictionaries(st.sampled_from(tuple(features)), feature_states(0, high)) if features else st.just({})
+    sens = st.dictionaries(st.sampled_from(tuple(sensors)), st.integers(0, high)) if sensors else st.just({})
+    return st.builds(Observation, feats, sens)
+
+
+def actions(pool: Sequence[str] = ACTIONS) -> st.SearchStrategy[str]:
+    """An action label from ``pool``."""
+    return st.sampled_from(tuple(pool))
+
+
+def rule_ids() -> st.SearchStrategy[str]:
+    """A rule id: a number, a dotted number (``1.2``) or a name (``R7``)."""
+    number = st.integers(0, 999).map(str)
+    dotted = st.tuples(st.integers(0, 99), st.integers(0, 9)).map(lambda t: f"{t[0]}.{t[1]}")
+    named = st.integers(0, 999).map(lambda n: f"R{n}")
+    return st.one_of(number, dotted, named)
+
+
+@st.composite
+def rules(draw: st.DrawFn, rule_id: str | None = None, with_instance: bool | None = None) -> Rule:
+    """A plain (not complementary, not abstract) rule, with or without an instance."""
+    keep = draw(st.booleans()) if with_instance is None else with_instance
+    return Rule(
+        id=rule_id if rule_id is not None else draw(rule_ids()),
+        conditions=draw(condition_clauses()),
+        action=draw(actions()),
+        predictions=draw(prediction_clauses()),
+        explore=draw(st.booleans()),
+        before_past=draw(observations()) if keep else None,
+        after_past=draw(observations()) if keep else None,
+    )
+
+
+@st.composite
+def complementary_pairs(draw: st.DrawFn, ids: tuple[str, str] = ("1.1", "1.2")) -> tuple[Rule, Rule]:
+    """A split pair as in eqs. 5 and 6: ``C1 ∧ C2 → P1 ∨ ¬P2`` and ``C1 ∧ ¬C2 → ¬P1 ∧ P2``."""
+    c1, c2 = draw(condition_clauses(max_leaves=3)), draw(condition_clauses(max_leaves=3))
+    p1, p2 = draw(prediction_clauses(max_leaves=2)), draw(prediction_clauses(max_leaves=2))
+    action = draw(actions())
+    first = Rule(ids[0], And(c1, c2), action, Or(p1, Not(p2)), complement=ids[1])
+    second = Rule(ids[1], And(c1, Not(c2)), action, And(Not(p1), p2), complement=ids[0])
+    return first, second
+
+
+@st.composite
+def abstract_rules(draw: st.DrawFn, pair: tuple[Rule, Rule], rule_id: str = "A1") -> Rule:
+    """An abstract rule over ``pair``: the shared conditions and a prediction of the second rule."""
+    first, second = pair
+    shared = set(_conjuncts(first.conditions)) & set(_conjuncts(second.conditions))
+    predictions = draw(st.sampled_from(_conjuncts(second.predictions)))
+    return Rule(rule_id, And(*shared), first.action, predictions, abstract=True, sources=(first.id, second.id))
+
+
+def _conjuncts(clause: Clause) -> tuple[Clause, ...]:
+    return clause.args if isinstance(clause, And) else (clause,)
+
+
+@st.composite
+def world_models(draw: st.DrawFn, max_rules: int = 6) -> WorldModel:
+    """A valid world model with plain rules, complementary pairs and abstract rules."""
+    rule_list: list[Rule] = []
+    for index in range(draw(st.integers(0, max_rules))):
+        choice = draw(st.integers(0, 2))
+        if choice == 0:
+            rule_list.append(draw(rules(rule_id=f"R{index}")))
+        else:
+            pair = draw(complementary_pairs(ids=(f"P{index}a", f"P{index}b")))
+            rule_list.extend(pair)
+            if choice == 2:
+                rule_list.append(draw(abstract_rules(pair, rule_id=f"A{index}")))
+    priority = draw(st.permutations(list(Op)).map(lambda ops: tuple(ops[: len(ops) // 2])))
+    provenance = draw(
+        st.builds(
+            Provenance,
+            st.one_of(st.none(), st.sampled_from(("box", "corridor"))),
+            st.one_of(st.none(), st.integers(0, 2**31 - 1)),
+            st.just("0.1.0"),
+        )
+    )
+    return WorldModel(actions=ACTIONS, priority=priority, rules=tuple(rule_list), provenance=provenance, format_version=FORMAT_VERSION)
