@@ -35,7 +35,8 @@ from dataclasses import replace
 
 from sbl_rules import And, Clause, ModelError, Not, Observation, Or, Rule
 from sbl_rules.ops import Op
-from sbl_rules.walkers import conjuncts, disjuncts, negate, nnf
+from sbl_rules.pairs import intersection, prediction_difference
+from sbl_rules.walkers import conjuncts, negate, nnf
 
 __all__ = [
     "SPECIFIC_OPERATORS",
@@ -126,7 +127,12 @@ def pair_parts(rule: Rule, complement: Rule) -> tuple[Clause, Clause]:
     """``(C1, D)`` of a pair ``C1 ∧ D`` / ``C1 ∧ ¬D``, read from their conjuncts.
 
     ``C1`` is the conjuncts the two conditions share and ``D`` the rest of
-    ``rule``'s; the rest of ``complement``'s must be exactly ``¬D``.
+    ``rule``'s; the rest of ``complement``'s must be exactly ``¬D``. When
+    ``D`` repeats a conjunct of ``C1`` (a reason such as ``(BlueWall, %, 0) ∧
+    (Range, <, 5)`` for ``C1 = (RedWall, %, 0) ∧ (BlueWall, %, 0)``), the shared
+    conjuncts are more than ``C1``; then ``D`` is found from a negated
+    conjunct, and both conditions are checked to be exactly ``C1 ∧ D`` and
+    ``C1 ∧ ¬D``.
 
     Raises:
         ModelError: the two conditions are not of that shape.
@@ -135,11 +141,30 @@ def pair_parts(rule: Rule, complement: Rule) -> tuple[Clause, Clause]:
     shared = set(mine) & set(theirs)
     d = And(*(c for c in mine if c not in shared))
     rest = And(*(c for c in theirs if c not in shared))
-    if Not(d) != rest:
+    if Not(d) == rest:
+        return And(*(c for c in mine if c in shared)), d
+    found = _negated_part(rule.conditions, complement.conditions)
+    if found is None:
         raise ModelError(
             f"rules {rule.id} and {complement.id} are not a split pair: their conditions are not C1 ∧ D and C1 ∧ ¬D"
         )
-    return And(*(c for c in mine if c in shared)), d
+    return found
+
+
+def _negated_part(mine: Clause, theirs: Clause) -> tuple[Clause, Clause] | None:
+    """``(C1, D)`` with ``mine = C1 ∧ D`` and ``theirs = C1 ∧ ¬D``, found from a ``NOT`` conjunct.
+
+    ``¬D`` is a negated conjunct of ``theirs`` (``D`` is what it negates), or
+    ``D`` is a negated conjunct of ``mine``; ``C1`` is the rest of that side, or
+    all of it when the smart constructors merged a copy of ``D`` into ``C1``.
+    """
+    candidates = [(c.arg, theirs, c) for c in conjuncts(theirs) if isinstance(c, Not)]
+    candidates += [(c, mine, c) for c in conjuncts(mine) if isinstance(c, Not)]
+    for d, side, conjunct in candidates:
+        for c1 in (And(*(c for c in conjuncts(side) if c != conjunct)), side):
+            if And(c1, d) == mine and And(c1, Not(d)) == theirs:
+                return c1, d
+    return None
 
 
 def refine(failed: Rule, complement: Rule, reason: Clause, instance: Instance | None = None) -> tuple[Rule, Rule]:
@@ -157,26 +182,6 @@ def refine(failed: Rule, complement: Rule, reason: Clause, instance: Instance | 
     if instance is not None:
         updates["before_past"], updates["after_past"] = instance
     return specialised, replace(complement, **updates)  # type: ignore[arg-type]
-
-
-def intersection(first: Rule, second: Rule) -> Clause:
-    """The logical intersection of two rules' conditions: their shared conjuncts."""
-    shared = set(conjuncts(second.conditions))
-    return And(*(c for c in conjuncts(first.conditions) if c in shared))
-
-
-def prediction_difference(first: Rule, second: Rule) -> Clause | None:
-    """What ``second`` predicts beyond ``¬P1``: the ``P2`` of a split pair.
-
-    ``first`` predicts ``P1 ∨ ¬P2`` and ``second`` ``¬P1 ∧ P2``; ``P2`` is the
-    negated disjunct of ``first`` whose conjuncts ``second`` predicts. ``None``
-    when there is none (the split created no new prediction).
-    """
-    predicted = set(conjuncts(second.predictions))
-    parts = [
-        d.arg for d in disjuncts(first.predictions) if isinstance(d, Not) and set(conjuncts(d.arg)) <= predicted
-    ]
-    return And(*parts) if parts else None
 
 
 def abstract(first: Rule, second: Rule, rule_id: str) -> Rule | None:

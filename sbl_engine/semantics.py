@@ -32,8 +32,8 @@ from sbl_rules.ops import Op
 
 __all__ = [
     "ABSENT_STATE",
-    "attribute",
     "atom_holds",
+    "attribute",
     "condition_holds",
     "evaluate",
     "holds",

@@ -28,7 +28,7 @@ import hashlib
 import math
 import re
 from collections.abc import Iterator
-from typing import ClassVar, Literal, Union
+from typing import ClassVar, Literal
 
 from .errors import ClauseDepthError, ClauseKindError, ModelError
 from .ops import Op, parse_op
@@ -54,7 +54,7 @@ __all__ = [
 MAX_DEPTH = 20_000
 """The deepest clause accepted (a lone atom has depth 1)."""
 
-Value = Union[int, float]
+Value = int | float
 Kind = Literal["condition", "prediction"]
 
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
@@ -101,7 +101,7 @@ def _mix(seed: int, parts: Iterator[int]) -> int:
 class Clause:
     """Base of every clause node. Not instantiated directly."""
 
-    __slots__ = ("_hash", "_key", "_kind", "_depth")
+    __slots__ = ("_depth", "_hash", "_key", "_kind")
     _hash: int
     _key: tuple[tuple[str, int, tuple[float, ...]], int, int]
     _kind: Kind | None
@@ -199,7 +199,7 @@ def _equal(a: Clause, b: Clause) -> bool:
             continue
         if len(x.args) != len(y.args):
             return False
-        stack.extend(zip(x.args, y.args))
+        stack.extend(zip(x.args, y.args, strict=True))
     return True
 
 
@@ -224,12 +224,12 @@ class Atom(Clause):
 
     args: tuple[Clause, ...] = ()
 
-    def _setup(self, feature: object, op: object, value: Value | None) -> None:
+    def _setup(self, feature: object, op: Op, value: Value | None) -> None:
         object.__setattr__(self, "feature", check_name(feature))
         object.__setattr__(self, "op", op)
         object.__setattr__(self, "value", value)
         vkey: tuple[float, ...] = () if value is None else (float(value),)
-        text = f"{self._KIND}|{feature}|{op.value}|{value!r}"  # type: ignore[union-attr]
+        text = f"{self._KIND}|{feature}|{op.value}|{value!r}"
         atom_key = (self.feature, self.op.rank, vkey)
         h = _digest(text)
         _init(self, h, (atom_key, 0, h), self._KIND, 1)
@@ -277,7 +277,7 @@ class Condition(Atom):
     @property
     def negated(self) -> Condition:
         """The exact complement ``(feature, complement(op), value)``."""
-        return Condition(self.feature, self.op.complement, self.value or 0)
+        return Condition(self.feature, self.op.complement, self.value)  # type: ignore[arg-type]
 
 
 class Prediction(Atom):

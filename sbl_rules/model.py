@@ -114,6 +114,11 @@ class Rule:
         if (self.before_past is None) != (self.after_past is None):
             raise ModelError(f"rule {self.id}: before_past and after_past go together")
 
+    def __str__(self) -> str:
+        from .notation import format_rule
+
+        return format_rule(self)
+
     @property
     def has_instance(self) -> bool:
         """True when the last successful instance is recorded."""
@@ -202,7 +207,11 @@ def model_issues(model: WorldModel) -> list[ModelIssue]:
     issues: list[ModelIssue] = []
     if model.format_version != FORMAT_VERSION:
         issues.append(
-            ModelIssue(None, "format_version", f"unsupported format version {model.format_version!r}: this sbl reads version {FORMAT_VERSION}")
+            ModelIssue(
+                None,
+                "format_version",
+                f"unsupported format version {model.format_version!r}: this sbl reads version {FORMAT_VERSION}",
+            )
         )
     seen_actions: set[str] = set()
     for action in model.actions:
@@ -224,22 +233,31 @@ def model_issues(model: WorldModel) -> list[ModelIssue]:
             issues.append(ModelIssue(index, "id", f"duplicate rule id {rule.id}"))
         by_id.setdefault(rule.id, rule)
         if model.actions and rule.action not in seen_actions:
-            issues.append(ModelIssue(index, "action", f"rule {rule.id}: action {rule.action} is not among the model's actions"))
+            issues.append(
+                ModelIssue(index, "action", f"rule {rule.id}: action {rule.action} is not among the model's actions")
+            )
     for index, rule in enumerate(model.rules):
         if not isinstance(rule, Rule):
             continue
         if rule.complement is not None:
             other = by_id.get(rule.complement)
             if other is None:
-                issues.append(ModelIssue(index, "complement", f"rule {rule.id}: complement {rule.complement} does not exist"))
+                issues.append(
+                    ModelIssue(index, "complement", f"rule {rule.id}: complement {rule.complement} does not exist")
+                )
             elif other.complement != rule.id:
                 issues.append(
-                    ModelIssue(index, "complement", f"rule {rule.id}: complement {rule.complement} does not name {rule.id} back")
+                    ModelIssue(
+                        index,
+                        "complement",
+                        f"rule {rule.id}: complement {rule.complement} does not name {rule.id} back",
+                    )
                 )
             elif other.action != rule.action:
-                issues.append(ModelIssue(index, "complement", f"rule {rule.id}: complement {rule.complement} has another action"))
+                issues.append(
+                    ModelIssue(index, "complement", f"rule {rule.id}: complement {rule.complement} has another action")
+                )
         for source in rule.sources:
             if source not in by_id:
                 issues.append(ModelIssue(index, "sources", f"rule {rule.id}: source {source} does not exist"))
     return issues
-

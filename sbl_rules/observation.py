@@ -15,15 +15,16 @@ package; its meaning (how a clause evaluates on it) lives in ``sbl_engine``.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Mapping
-from typing import NamedTuple, Union
+from collections.abc import Mapping
+from types import MappingProxyType
+from typing import NamedTuple
 
 from .ast import check_name
 from .errors import ModelError
 
 __all__ = ["FeatureState", "Observation"]
 
-Number = Union[int, float]
+Number = int | float
 
 
 class FeatureState(NamedTuple):
@@ -71,7 +72,10 @@ class Observation:
     the same way: ``(Range, <, 50)``.
     """
 
-    __slots__ = ("_features", "_sensors", "_hash")
+    __slots__ = ("_features", "_hash", "_sensors")
+    _features: dict[str, FeatureState]
+    _sensors: dict[str, Number]
+    _hash: int
 
     def __init__(
         self,
@@ -91,12 +95,12 @@ class Observation:
     @property
     def features(self) -> Mapping[str, FeatureState]:
         """Present features by name, in name order (a read-only view)."""
-        return _ReadOnly(self._features)
+        return MappingProxyType(self._features)
 
     @property
     def sensors(self) -> Mapping[str, Number]:
         """Scalar sensor readings by name, in name order (a read-only view)."""
-        return _ReadOnly(self._sensors)
+        return MappingProxyType(self._sensors)
 
     def feature(self, name: str) -> FeatureState | None:
         """The state of feature ``name``, or ``None`` when it is absent."""
@@ -128,21 +132,3 @@ class Observation:
         feats = {n: tuple(s) for n, s in self._features.items()}
         return f"Observation({feats!r}, {self._sensors!r})"
 
-
-class _ReadOnly(Mapping[str, object]):
-    __slots__ = ("_data",)
-
-    def __init__(self, data: dict) -> None:
-        self._data = data
-
-    def __getitem__(self, key: str):  # type: ignore[no-untyped-def]
-        return self._data[key]
-
-    def __iter__(self) -> Iterator[str]:
-        return iter(self._data)
-
-    def __len__(self) -> int:
-        return len(self._data)
-
-    def __repr__(self) -> str:
-        return repr(self._data)

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from enum import Enum
 
-__all__ = ["FAMILIES", "Op", "RELATIONS", "parse_op"]
+__all__ = ["FAMILIES", "RELATIONS", "Op", "parse_op"]
 
 RELATIONS = ("<", "<=", "=", "!=", ">=", ">")
 FAMILIES = ("presence", "size", "x", "y")

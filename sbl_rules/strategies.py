@@ -23,11 +23,13 @@ from .ast import And, Clause, Condition, Not, Or, Prediction, Value
 from .model import FORMAT_VERSION, Provenance, Rule, WorldModel
 from .observation import FeatureState, Observation
 from .ops import Op
+from .pairs import intersection, prediction_difference
 
 __all__ = [
     "ACTIONS",
     "FEATURES",
     "SENSORS",
+    "abstract_rule",
     "abstract_rules",
     "actions",
     "complementary_pairs",
@@ -163,17 +165,30 @@ def complementary_pairs(draw: st.DrawFn, ids: tuple[str, str] = ("1.1", "1.2")) 
     return first, second
 
 
-@st.composite
-def abstract_rules(draw: st.DrawFn, pair: tuple[Rule, Rule], rule_id: str = "A1") -> Rule:
-    """An abstract rule over ``pair``: the shared conditions and a prediction of the second rule."""
-    first, second = pair
-    shared = set(_conjuncts(first.conditions)) & set(_conjuncts(second.conditions))
-    predictions = draw(st.sampled_from(_conjuncts(second.predictions)))
-    return Rule(rule_id, And(*shared), first.action, predictions, abstract=True, sources=(first.id, second.id))
+def abstract_rule(pair: tuple[Rule, Rule], rule_id: str = "A1") -> Rule | None:
+    """The abstract rule of ``pair`` (section VI.G), or None when it predicts no transition.
+
+    Its conditions are the pair's intersection and its predictions their
+    difference, read as :mod:`sbl_rules.pairs` reads them.
+    """
+    for first, second in (pair, pair[::-1]):
+        difference = prediction_difference(first, second)
+        if difference is not None:
+            return Rule(
+                rule_id,
+                intersection(first, second),
+                first.action,
+                difference,
+                abstract=True,
+                sources=(first.id, second.id),
+            )
+    return None
 
 
-def _conjuncts(clause: Clause) -> tuple[Clause, ...]:
-    return clause.args if isinstance(clause, And) else (clause,)
+def abstract_rules(pair: tuple[Rule, Rule], rule_id: str = "A1") -> st.SearchStrategy[Rule]:
+    """The abstract rule over ``pair``; nothing is drawn when the pair has none."""
+    rule = abstract_rule(pair, rule_id)
+    return st.just(rule) if rule is not None else st.nothing()
 
 
 @st.composite
@@ -187,8 +202,9 @@ def world_models(draw: st.DrawFn, max_rules: int = 6) -> WorldModel:
         else:
             pair = draw(complementary_pairs(ids=(f"P{index}a", f"P{index}b")))
             rule_list.extend(pair)
-            if choice == 2:
-                rule_list.append(draw(abstract_rules(pair, rule_id=f"A{index}")))
+            abstract = abstract_rule(pair, rule_id=f"A{index}") if choice == 2 else None
+            if abstract is not None:
+                rule_list.append(abstract)
     priority = draw(st.permutations(list(Op)).map(lambda ops: tuple(ops[: len(ops) // 2])))
     provenance = draw(
         st.builds(
@@ -198,4 +214,6 @@ def world_models(draw: st.DrawFn, max_rules: int = 6) -> WorldModel:
             st.just("0.1.0"),
         )
     )
-    return WorldModel(actions=ACTIONS, priority=priority, rules=tuple(rule_list), provenance=provenance, format_version=FORMAT_VERSION)
+    return WorldModel(
+        actions=ACTIONS, priority=priority, rules=tuple(rule_list), provenance=provenance, format_version=FORMAT_VERSION
+    )

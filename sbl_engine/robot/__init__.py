@@ -1,1 +1,43 @@
-"""Placeholder until this package lands."""
+"""The simulated robot of the paper's section V: a box world behind a thin SBL adapter.
+
+Layers, each over the one before: a world file (:mod:`.worldfile`); the
+physics of the robot's body (:mod:`.physics`, pymunk); its camera
+(:mod:`.camera`) and range sensor (:mod:`.range_sensor`), joined with the
+world's noise in :class:`Simulator`; the Gymnasium environment
+(:class:`BoxWorldEnv`, id ``sbl/BoxWorld-v0``, registered on import); the
+perceptor (:mod:`.perceptor`, OpenCV); and the SBL environment the learner
+uses (:class:`RobotEnvironment`). The engine core never imports this package.
+"""
+
+from .adapter import RANGE_SENSOR, RobotEnvironment
+from .camera import Camera
+from .errors import RobotError
+from .geometry import Pose
+from .goals import sees_goal
+from .gym_env import ENV_ID, BoxWorldEnv, register_envs
+from .perceptor import Perceptor
+from .range_sensor import RangeSensor
+from .simulator import Simulator
+from .worldfile import WorldFile, load_world, parse_world, world_json_schema, world_names
+
+__all__ = [
+    "ENV_ID",
+    "RANGE_SENSOR",
+    "BoxWorldEnv",
+    "Camera",
+    "Perceptor",
+    "Pose",
+    "RangeSensor",
+    "RobotEnvironment",
+    "RobotError",
+    "Simulator",
+    "WorldFile",
+    "load_world",
+    "parse_world",
+    "register_envs",
+    "sees_goal",
+    "world_json_schema",
+    "world_names",
+]
+
+register_envs()

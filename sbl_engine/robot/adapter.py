@@ -1,0 +1,148 @@
+"""The SBL environment: the robot as the learner meets it, action labels in, observations out.
+
+:class:`RobotEnvironment` is a thin adapter over the Gymnasium environment
+(:class:`~sbl_engine.robot.gym_env.BoxWorldEnv`), so the learner and any
+baseline drive the very same simulation. It adds only perception: a stateful
+:class:`~sbl_engine.robot.perceptor.Perceptor` turns each camera frame and the
+range reading into an :class:`~sbl_rules.Observation` with features
+``OBJ1``, ``OBJ2``, ... and the scalar sensor ``Range`` (counts of 0.1 inch
+in ``box``). The learner sees the labels and the observations, nothing else;
+``pose`` and the goal helpers are for tooling.
+
+>>> env = RobotEnvironment("box", seed=3)
+>>> env.actions
+('FORWARD', 'BACKWARD', 'LEFT', 'RIGHT')
+>>> before = env.observe(); env.perform("LEFT"); env.observe() != before
+True
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from sbl_rules import Observation
+
+from .errors import RobotError
+from .geometry import Pose
+from .goals import sees_goal
+from .gym_env import BoxWorldEnv
+from .perceptor import Perceptor
+from .worldfile import WorldFile
+
+__all__ = ["RANGE_SENSOR", "RobotEnvironment"]
+
+RANGE_SENSOR = "Range"
+"""The name of the range reading among an observation's sensors."""
+
+
+class RobotEnvironment:
+    """The simulated robot for the learner: ``actions``, ``observe()``, ``perform(action)``.
+
+    Args:
+        world: a world name (``"box"``), a world file path, or a loaded :class:`WorldFile`.
+        seed: seed of every random stream and of the start pose.
+        action_set: which action set the robot is given (the world's default when ``None``).
+        pose: a start pose instead of the world's (random in ``box``).
+    """
+
+    def __init__(
+        self,
+        world: str | Path | WorldFile = "box",
+        *,
+        seed: int | None = 0,
+        action_set: str | None = None,
+        pose: Pose | tuple[float, float, float] | None = None,
+    ) -> None:
+        self.env = BoxWorldEnv(world, action_set)
+        """The Gymnasium environment underneath."""
+        self.world = self.env.world
+        self.perceptor = Perceptor(self.world.perceptor)
+        """The perceptor, with its memory of the features seen so far."""
+        self.env.reset(seed=seed, options=None if pose is None else {"pose": tuple(pose)})
+        self._observation: Observation | None = None
+        self._goals: dict[str, Observation] = {}
+
+    @property
+    def actions(self) -> tuple[str, ...]:
+        """The action labels; they tell the learner nothing about the motor commands."""
+        return self.env.labels
+
+    @property
+    def pose(self) -> Pose:
+        """Where the robot is (for tooling; the learner never reads it)."""
+        return self.env.simulator.pose
+
+    def observe(self) -> Observation:
+        """What the robot perceives now; the same observation until the next action."""
+        if self._observation is None:
+            frame = self.env.last_observation
+            self._observation = self._perceive(frame["image"], self.env.last_reading)
+        return self._observation
+
+    def perform(self, action: str) -> None:
+        """Run the motor command behind the label ``action``.
+
+        Raises:
+            RobotError: ``action`` is not one of :attr:`actions`.
+        """
+        try:
+            index = self.actions.index(action)
+        except ValueError:
+            raise RobotError(f"unknown action {action!r}; the robot's actions are {', '.join(self.actions)}") from None
+        self.env.step(index)
+        self._observation = None
+
+    def place(self, pose: Pose | tuple[float, float, float]) -> None:
+        """Put the robot at ``pose`` without moving there (for tooling and experiments)."""
+        self.env.reset(options={"pose": tuple(pose)})
+        self._observation = None
+
+    def place_randomly(self, seed: int) -> Pose:
+        """Reseed every random stream with ``seed`` and put the robot at a random pose; returns it."""
+        self.env.reset(seed=seed, options={"pose": "random"})
+        self._observation = None
+        return self.pose
+
+    @property
+    def goal_names(self) -> tuple[str, ...]:
+        """The world's goal scenes, by name."""
+        return tuple(self.world.goals)
+
+    def goal_pose(self, name: str) -> Pose:
+        """The pose of goal scene ``name``.
+
+        Raises:
+            RobotError: the world has no such goal.
+        """
+        try:
+            spec = self.world.goals[name]
+        except KeyError:
+            known = ", ".join(self.goal_names) or "none"
+            raise RobotError(f"world {self.world.name}: no goal scene {name!r} (known: {known})") from None
+        return Pose(spec.x, spec.y, spec.heading)
+
+    def goal_observation(self, name: str) -> Observation:
+        """The goal scene ``name``: what the robot perceives at its pose, without noise.
+
+        The scene is perceived through the robot's own perceptor, so its
+        features carry the labels the robot uses (an unfamiliar scene may add
+        labels to its memory). The result is kept: asking again gives the same
+        observation.
+        """
+        if name not in self._goals:
+            pose = self.goal_pose(name)
+            sim = self.env.simulator
+            self._goals[name] = self._perceive(
+                sim.camera_image(pose, noisy=False), sim.range_reading(pose, noisy=False)
+            )
+        return self._goals[name]
+
+    def sees_goal(self, name: str, observation: Observation | None = None) -> bool:
+        """Whether ``observation`` (the current one by default) counts as seeing goal scene ``name``."""
+        current = self.observe() if observation is None else observation
+        return sees_goal(current, self.goal_observation(name), self.world.goal_tolerance)
+
+    def _perceive(self, image: np.ndarray, reading: int) -> Observation:
+        return self.perceptor.perceive(image, {RANGE_SENSOR: reading})

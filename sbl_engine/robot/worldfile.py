@@ -1,0 +1,372 @@
+"""The world file format: a pydantic-validated YAML description of a simulated box world.
+
+A world file says everything the simulator needs and nothing the learner may
+know: the box and its wall colours, the lighting, the robot and its sensors,
+named action sets (each action a motor command behind a label that tells the
+learner nothing), the noise, and named goal scenes as poses. Lengths are in
+inches and angles in degrees; headings count counter-clockwise from the
+``+x`` (east) axis, and the box spans ``0 <= x <= width``, ``0 <= y <= depth``
+with the north wall at ``y = depth``.
+
+The top-level ``kind: world`` tag tells world files from model files by
+content. Every model is strict (unknown keys, NaN and infinity are errors)
+and frozen.
+
+>>> world = load_world("box")
+>>> world.kind, world.walls.north, [a.label for a in world.actions()]
+('world', (210, 40, 40), ['FORWARD', 'BACKWARD', 'LEFT', 'RIGHT'])
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from sbl_rules.ast import check_name
+from sbl_rules.errors import ModelError
+from sbl_rules.io import custom_error, load_located, validate_located
+
+from .errors import RobotError
+
+__all__ = [
+    "WORLD_FORMAT_VERSION",
+    "Action",
+    "ActuationNoise",
+    "BoxSize",
+    "CameraSpec",
+    "GoalTolerance",
+    "Lighting",
+    "NoiseSettings",
+    "PerceptorSettings",
+    "PhysicsSettings",
+    "PoseSpec",
+    "RangeSensorSpec",
+    "RobotSpec",
+    "WallColours",
+    "WorldFile",
+    "find_world",
+    "load_world",
+    "parse_world",
+    "world_json_schema",
+    "world_names",
+]
+
+WORLD_FORMAT_VERSION = 1
+"""The version of the world file format this module reads and writes."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, use_attribute_docstrings=True)
+
+
+Positive = Annotated[float, Field(strict=True, gt=0)]
+NonNegative = Annotated[float, Field(strict=True, ge=0)]
+Fraction = Annotated[float, Field(strict=True, ge=0, le=1)]
+Real = Annotated[float, Field(strict=True)]
+Channel = Annotated[int, Field(strict=True, ge=0, le=255)]
+RGB = tuple[Channel, Channel, Channel]
+PositiveInt = Annotated[int, Field(strict=True, gt=0)]
+
+
+class BoxSize(_Strict):
+    """The inside of the box, in inches."""
+
+    width: Positive
+    """Extent along x, from the west wall to the east wall."""
+    depth: Positive
+    """Extent along y, from the south wall to the north wall."""
+    wall_height: Positive
+    """Height of every wall; taller than the camera's view keeps the sky out of sight."""
+
+
+class WallColours(_Strict):
+    """The RGB colour of each wall, named by the side of the box it stands on."""
+
+    north: RGB
+    east: RGB
+    south: RGB
+    west: RGB
+
+
+class Lighting(_Strict):
+    """Ambient plus one directional light, dimming with distance from the camera."""
+
+    ambient: Fraction = 0.6
+    """Share of a surface's colour lit regardless of its orientation."""
+    diffuse: Fraction = 0.4
+    """Share lit in proportion to the cosine between surface normal and light."""
+    azimuth: Real = 30.0
+    """Compass direction the light comes from, degrees counter-clockwise from +x."""
+    elevation: Annotated[float, Field(strict=True, ge=0, le=90)] = 55.0
+    """Angle of the light above the floor, degrees."""
+    falloff: NonNegative = 0.004
+    """Brightness is divided by ``1 + falloff * distance`` (inches)."""
+
+
+class PoseSpec(_Strict):
+    """A robot pose: centre position in inches and heading in degrees."""
+
+    x: Real
+    y: Real
+    heading: Real
+    """Degrees counter-clockwise from +x (east); 90 faces the north wall."""
+
+
+class RobotSpec(_Strict):
+    """The robot's round footprint, its speeds and where it starts."""
+
+    radius: Positive = 3.0
+    """Radius of the footprint; the camera and range sensor sit on its front edge."""
+    speed: Positive = 6.0
+    """Driving speed, inches per second."""
+    turn_rate: Positive = 90.0
+    """Turning speed, degrees per second."""
+    start: Literal["random"] | PoseSpec = "random"
+    """A fixed start pose, or ``random`` for a seeded uniform pose inside the box."""
+
+
+class CameraSpec(_Strict):
+    """A forward-facing pinhole camera on the robot's front edge."""
+
+    resolution: tuple[PositiveInt, PositiveInt] = (320, 240)
+    """Image width and height, pixels."""
+    fov: Annotated[float, Field(strict=True, gt=0, lt=180)] = 60.0
+    """Horizontal field of view, degrees; the vertical one follows from the aspect ratio."""
+    height: Positive = 4.0
+    """Height of the lens above the floor, inches."""
+    pitch: Annotated[float, Field(strict=True, ge=-89, le=89)] = 10.4
+    """Downward tilt of the optical axis, degrees; with ``height`` it sets where the floor is lost."""
+
+
+class RangeSensorSpec(_Strict):
+    """A range finder looking where the camera looks."""
+
+    max_range: Positive = 10.0
+    """Readings are capped here, inches."""
+    resolution: Positive = 0.1
+    """Inches per count: the reading is the distance divided by this, rounded."""
+
+
+class PhysicsSettings(_Strict):
+    """The fixed time step of the pymunk simulation."""
+
+    time_step: Positive = 1 / 60
+    """Seconds per step."""
+    substeps: PositiveInt = 4
+    """pymunk steps per time step, for stable contacts."""
+
+
+class PerceptorSettings(_Strict):
+    """Mean-shift segmentation and HSV colour matching parameters."""
+
+    spatial_radius: Positive = 6.0
+    """``sp`` of ``cv2.pyrMeanShiftFiltering``, pixels."""
+    colour_radius: Positive = 14.0
+    """``sr`` of ``cv2.pyrMeanShiftFiltering``, colour units."""
+    scale: Annotated[int, Field(strict=True, ge=1, le=8)] = 2
+    """Segment an image shrunk by this factor; sizes and centroids are scaled back."""
+    match_distance: Positive = 0.22
+    """Largest HSV-cone distance at which a region matches a remembered feature."""
+    value_weight: NonNegative = 0.35
+    """Weight of brightness against hue and saturation, so shading does not split a wall."""
+    min_area: PositiveInt = 300
+    """Smallest pixel area (full resolution) that counts as a feature."""
+    size_quantum: PositiveInt = 16
+    """Sizes are rounded to a multiple of this many pixels."""
+    position_quantum: PositiveInt = 1
+    """Centroids are rounded to a multiple of this many pixels."""
+
+
+class ActuationNoise(_Strict):
+    """Gaussian errors of the motors, drawn from the seeded generator."""
+
+    drive: NonNegative = 0.0
+    """Standard deviation of the driven distance, relative to the command."""
+    turn: NonNegative = 0.0
+    """Standard deviation of the turned angle, relative to the command."""
+    drift: NonNegative = 0.0
+    """Standard deviation of the heading change while driving, degrees."""
+
+
+class NoiseSettings(_Strict):
+    """Everything that makes the world less clean than its geometry."""
+
+    actuation: ActuationNoise = ActuationNoise()
+    image: NonNegative = 0.0
+    """Standard deviation of per-pixel camera noise, in 0-255 units."""
+    range: NonNegative = 0.0
+    """Standard deviation of range noise, inches."""
+    lighting: NonNegative = 0.0
+    """Standard deviation of a per-frame relative change of the light's brightness."""
+    swapped_actions: tuple[tuple[str, str], ...] = ()
+    """Pairs of action labels whose motor commands are exchanged (e.g. forward with backward)."""
+    mirrored_image: bool = False
+    """Flip the camera image left to right, as the paper's inverted sensor."""
+
+
+class Action(_Strict):
+    """One motor command behind a label: exactly one of ``drive`` and ``turn``."""
+
+    label: str
+    """The name the learner sees; it tells it nothing about the command."""
+    drive: Real | None = None
+    """Drive this many inches along the heading (negative: backwards)."""
+    turn: Real | None = None
+    """Turn in place by this many degrees (positive: to the left)."""
+
+    @model_validator(mode="after")
+    def _one_command(self) -> Action:
+        try:
+            check_name(self.label, "action")
+        except ModelError as error:
+            raise custom_error(str(error), [(("label",), str(error), None, None)]) from None
+        if (self.drive is None) == (self.turn is None):
+            raise custom_error(f"action {self.label}: give exactly one of drive and turn")
+        return self
+
+
+class GoalTolerance(_Strict):
+    """When an observation counts as seeing a goal scene (see :mod:`sbl_engine.robot.goals`)."""
+
+    size: NonNegative = 0.7
+    """Largest difference of a feature's size, relative to its size in the goal."""
+    position: NonNegative = 48.0
+    """Largest difference of a feature's centroid x or y, pixels."""
+    sensor: NonNegative = 20.0
+    """Largest difference of a scalar sensor's reading, counts."""
+
+
+class WorldFile(_Strict):
+    """A whole world file (format version 1)."""
+
+    kind: Literal["world"]
+    """Tells world files from model files by content."""
+    format_version: Literal[1] = 1
+    name: str
+    description: str = ""
+    box: BoxSize
+    walls: WallColours
+    floor: RGB
+    background: RGB = (0, 0, 0)
+    """What the camera sees above the walls."""
+    lighting: Lighting = Lighting()
+    robot: RobotSpec = RobotSpec()
+    camera: CameraSpec = CameraSpec()
+    range_sensor: RangeSensorSpec = RangeSensorSpec()
+    physics: PhysicsSettings = PhysicsSettings()
+    perceptor: PerceptorSettings = PerceptorSettings()
+    action_sets: dict[str, tuple[Action, ...]]
+    """Named sets of actions; a learner is given one set."""
+    default_action_set: str
+    noise: NoiseSettings = NoiseSettings()
+    goals: dict[str, PoseSpec] = Field(default_factory=dict)
+    """Named goal scenes: the scene is what the robot perceives at the pose."""
+    goal_tolerance: GoalTolerance = GoalTolerance()
+
+    @model_validator(mode="after")
+    def _consistent(self) -> WorldFile:
+        problems = [(path, message, None, None) for path, message in self._inconsistencies()]
+        if problems:
+            raise custom_error(problems[0][1], problems)
+        return self
+
+    def _inconsistencies(self) -> list[tuple[tuple[str | int, ...], str]]:
+        """What is wrong across fields, each with the path of the offending node."""
+        found: list[tuple[tuple[str | int, ...], str]] = []
+        if self.default_action_set not in self.action_sets:
+            found.append((("default_action_set",), f"{self.default_action_set!r} is not among the action_sets"))
+        labels: set[str] = set()
+        for name, actions in self.action_sets.items():
+            seen = [a.label for a in actions]
+            if not actions:
+                found.append((("action_sets", name), "an action set needs at least one action"))
+            elif len(set(seen)) != len(seen):
+                found.append((("action_sets", name), "an action set lists a label twice"))
+            labels.update(seen)
+        for index, pair in enumerate(self.noise.swapped_actions):
+            if pair[0] == pair[1] or not set(pair) <= labels:
+                found.append((("noise", "swapped_actions", index), "needs two different labels of the action_sets"))
+        margin, box = self.robot.radius, self.box
+        for name, pose in self.goals.items():
+            if not (margin <= pose.x <= box.width - margin and margin <= pose.y <= box.depth - margin):
+                found.append((("goals", name), f"goal {name!r} puts the robot outside the box"))
+        return found
+
+    def actions(self, action_set: str | None = None) -> tuple[Action, ...]:
+        """The actions of ``action_set`` (the default set when ``None``).
+
+        Raises:
+            RobotError: there is no such action set.
+        """
+        name = self.default_action_set if action_set is None else action_set
+        try:
+            return self.action_sets[name]
+        except KeyError:
+            known = ", ".join(sorted(self.action_sets))
+            raise RobotError(f"world {self.name}: no action set {name!r} (known: {known})") from None
+
+
+def world_json_schema() -> dict:
+    """The JSON Schema of :class:`WorldFile`, for ``schemas/world.schema.json``."""
+    schema = WorldFile.model_json_schema()
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["title"] = "sbl world file"
+    return schema
+
+
+def _worlds_dir() -> Path | None:
+    try:
+        root = resources.files("sbl_engine.worlds")
+    except ModuleNotFoundError:
+        root = None
+    if root is not None and root.is_dir():
+        return Path(str(root))
+    source_tree = Path(__file__).resolve().parents[2] / "worlds"
+    return source_tree if source_tree.is_dir() else None
+
+
+def world_names() -> tuple[str, ...]:
+    """Names of the world files shipped with sbl (``box`` among them), sorted."""
+    folder = _worlds_dir()
+    return tuple(sorted(p.stem for p in folder.glob("*.yaml"))) if folder else ()
+
+
+def find_world(name_or_path: str | Path) -> Path:
+    """The file of a shipped world named ``name_or_path``, or that path itself.
+
+    Raises:
+        RobotError: neither a shipped world nor an existing file.
+    """
+    path = Path(name_or_path)
+    if path.suffix in (".yaml", ".yml") or path.parent != Path("."):
+        if path.is_file():
+            return path
+        raise RobotError(f"{path}: no such world file")
+    folder = _worlds_dir()
+    if folder is not None and (folder / f"{name_or_path}.yaml").is_file():
+        return folder / f"{name_or_path}.yaml"
+    raise RobotError(f"no world named {name_or_path!r} (shipped: {', '.join(world_names()) or 'none'})")
+
+
+def load_world(name_or_path: str | Path) -> WorldFile:
+    """Load a world by shipped name (``"box"``) or by path, validated.
+
+    Raises:
+        RobotError: no such world.
+        sbl_rules.ModelFileError: the file is not valid YAML or not a valid world.
+    """
+    path = find_world(name_or_path)
+    return parse_world(path.read_text(encoding="utf-8"), str(path))
+
+
+def parse_world(text: str, source: str = "<world>") -> WorldFile:
+    """Parse and validate the text of a world file; errors name ``source:line:col``.
+
+    Raises:
+        sbl_rules.ModelFileError: the text is not valid YAML or not a valid world.
+    """
+    data, locator = load_located(text, source)
+    return validate_located(WorldFile, data, locator)

@@ -1,0 +1,12 @@
+sbl: world-model
+version: 1
+actions: [FORWARD, BACKWARD]
+rules:
+  - id: "1"
+    when: (RedWall, %, 0)
+    action: FORWARD
+    then: (RedWall, >)
+  - id: "1"
+    when: (RedWall, ~, 0)
+    action: BACKWARD
+    then: (RedWall, <)

@@ -1,0 +1,3 @@
+sbl: world-model
+actions: [FORWARD]
+rules: []

@@ -1,0 +1,2 @@
+- sbl: world-model
+- version: 1

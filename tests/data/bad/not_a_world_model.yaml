@@ -1,0 +1,3 @@
+sbl: world
+version: 1
+name: box

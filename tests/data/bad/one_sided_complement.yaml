@@ -1,0 +1,13 @@
+sbl: world-model
+version: 1
+actions: [FORWARD, BACKWARD]
+rules:
+  - id: "1"
+    when: (RedWall, %, 0)
+    action: FORWARD
+    then: (RedWall, >)
+    complement: "2"
+  - id: "2"
+    when: (RedWall, ~, 0)
+    action: FORWARD
+    then: (RedWall, %)

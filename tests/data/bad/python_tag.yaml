@@ -1,0 +1,3 @@
+sbl: world-model
+version: 1
+actions: !!python/object/apply:os.system ["echo hacked"]

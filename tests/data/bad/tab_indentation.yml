@@ -1,0 +1,4 @@
+sbl: world-model
+version: 1
+rules:
+	- id: "1"

@@ -1,0 +1,6 @@
+sbl: world-model
+version: 1
+actions: [FORWARD, BACKWARD]
+---
+sbl: world-model
+version: 1

@@ -1,0 +1,4 @@
+sbl: world-model
+version: 1
+actions: [FORWARD, BACKWARD]
+priority: ["%", "~", "z>"]

@@ -1,0 +1,5 @@
+sbl: world-model
+version: 1
+actions: [FORWARD, BACKWARD]
+rules: [
+  {id: "1", when: (RedWall, %, 0)

@@ -1,0 +1,3 @@
+sbl: world-model
+version: 2
+actions: [FORWARD]

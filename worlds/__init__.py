@@ -1,0 +1,1 @@
+"""World files shipped with sbl (``box.yaml`` and its variants), installed as ``sbl_engine.worlds``."""
