@@ -20,7 +20,10 @@ from sbl_rules.io import formats as formats_module
 from sbl_rules.notation import dumps_sbl
 
 DATA = Path(__file__).with_name("data")
-BAD = sorted(p for p in (DATA / "bad").iterdir() if p.suffix in (".yaml", ".yml", ".json"))
+# World files (world_*) have their own corpus test in test_world_check.py.
+BAD = sorted(
+    p for p in (DATA / "bad").iterdir() if p.suffix in (".yaml", ".yml", ".json") and not p.name.startswith("world_")
+)
 GOOD = sorted((DATA / "models").iterdir())
 
 EXPECTED_FIRST_PROBLEM = {

@@ -19,5 +19,8 @@ def test_sbl_rules_pulls_in_no_heavy_or_engine_module():
 
 
 def test_engine_core_does_not_import_the_robot_adapter():
-    loaded = _modules_after("import sbl_engine, sbl_engine.logic, sbl_engine.semantics")
+    loaded = _modules_after(
+        "import sbl_engine, sbl_engine.logic, sbl_engine.semantics, sbl_engine.prover, sbl_engine.learner,"
+        " sbl_engine.planning, sbl_engine.symbolic_world, sbl_engine.environment"
+    )
     assert not {m for m in loaded if m.startswith("sbl_engine.robot") or m.split(".")[0] in ("cv2", "pymunk")}

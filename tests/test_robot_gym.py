@@ -1,12 +1,15 @@
 """The box world as a Gymnasium environment."""
 
+import subprocess
+import sys
+
 import gymnasium
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
 import sbl_engine.robot
-from sbl_engine.robot import ENV_ID, BoxWorldEnv
+from sbl_engine.robot import ENV_ID, BoxWorldEnv, register_envs
 
 
 def test_check_env_passes():
@@ -58,3 +61,20 @@ def test_render_draws_the_top_down_view_beside_the_camera():
     assert BoxWorldEnv().render() is None
     with pytest.raises(ValueError):
         BoxWorldEnv(render_mode="human")
+
+
+def test_gymnasium_reads_no_plugins_so_the_module_prefix_makes_the_env_without_an_import():
+    code = (
+        "import sys, gymnasium; "
+        f"print({ENV_ID!r} in gymnasium.registry, 'sbl_engine.robot' in sys.modules); "
+        f"env = gymnasium.make('sbl_engine.robot:{ENV_ID}'); "
+        "print(type(env.unwrapped).__name__, env.action_space.n)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["False", "False", "BoxWorldEnv", "4"]
+
+
+def test_registering_twice_is_harmless_and_register_envs_accepts_the_package():
+    register_envs()
+    gymnasium.register_envs(sbl_engine.robot)
+    assert gymnasium.spec(ENV_ID).entry_point == "sbl_engine.robot.gym_env:BoxWorldEnv"

@@ -2,16 +2,28 @@
 
 import json
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import jsonschema
 import pytest
 import yaml
 
-from sbl_engine.robot import RobotError, WorldFile, load_world, parse_world, world_json_schema, world_names
-from sbl_engine.robot.worldfile import find_world
+from sbl_engine.robot import (
+    Pose,
+    RobotError,
+    Simulator,
+    WorldFile,
+    load_world,
+    parse_world,
+    world_json_schema,
+    world_names,
+)
+from sbl_engine.robot.worldfile import WORLD_SCHEMA_FILE, find_world, world_schema_text
 from sbl_rules import ModelFileError
 
+ROOT = Path(__file__).resolve().parent.parent
 BOX = find_world("box")
 
 
@@ -126,7 +138,35 @@ def test_cross_field_rules_are_located_at_the_offending_node():
     assert line == line_of(outside, "red-blue:") and "goal 'red-blue' puts the robot outside the box" in message
     empty = box_text().replace("  six:\n", "  six: []\n  seven:\n")
     [(line, _, message)] = problems_of(empty)
-    assert line == line_of(empty, "six: []") and "at least one action" in message
+    assert line == line_of(empty, "six: []") and "at least two actions" in message
+
+
+def test_swaps_name_both_labels_of_a_set_or_neither():
+    text = box_text().replace("swapped_actions: []", "swapped_actions: [[LEFT, LEFTSMALL]]")
+    found = problems_of(text)
+    assert {line for line, _, _ in found} == {line_of(text, "[[LEFT, LEFTSMALL]]")}
+    assert sorted(message.split(": ", 1)[1] for _, _, message in found) == [
+        "swaps LEFT with LEFTSMALL, but action set 'four' has only LEFT",
+        "swaps LEFT with LEFTSMALL, but action set 'six' has only LEFTSMALL",
+    ]
+    only_six = parse_world(box_text().replace("swapped_actions: []", "swapped_actions: [[LEFTSMALL, RIGHTLARGE]]"))
+    four = Simulator(only_six, "four", seed=0, pose=Pose(24.0, 24.0, 90.0))
+    six = Simulator(only_six, "six", seed=0, pose=Pose(24.0, 24.0, 90.0))
+    assert [four.command(i) for i in range(4)] == list(only_six.actions("four"))
+    assert six.command(six.labels.index("LEFTSMALL")).turn == -45.0
+
+
+def test_nonsense_worlds_are_refused_where_they_go_wrong():
+    cases = {
+        "{label: LEFT, turn: 30.0}": ("{label: LEFT, turn: 0.0}", "action LEFT: a turn of 0 does nothing"),
+        "radius: 3.0": ("radius: 24.0", "robot.radius: a robot of radius 24.0 does not fit in the 48.0 x 48.0 box"),
+        "start: random": ("start: {x: 2.0, y: 24.0, heading: 0.0}", "robot.start: the start pose puts the robot"),
+        "resolution: 0.1": ("resolution: 10.0", "range_sensor.resolution: the resolution must be finer than"),
+    }
+    for old, (new, complaint) in cases.items():
+        text = box_text().replace(old, new, 1)
+        found = problems_of(text)
+        assert found[0][0] == line_of(text, new) and complaint in found[0][2], (new, found)
 
 
 def test_the_kind_tag_is_required():
@@ -141,15 +181,61 @@ def test_a_dumped_world_loads_back_equal():
     assert again == world
 
 
-def test_world_files_validate_against_the_json_schema():
-    schema = world_json_schema()
+def committed_schema() -> dict:
+    return json.loads((ROOT / "schemas" / WORLD_SCHEMA_FILE).read_text(encoding="utf-8"))
+
+
+def test_the_committed_world_schema_is_current():
+    committed = (ROOT / "schemas" / WORLD_SCHEMA_FILE).read_text(encoding="utf-8")
+    assert committed == world_schema_text(), "regenerate: python scripts/generate_schemas.py"
+    assert json.loads(committed) == world_json_schema()
+
+
+def test_the_schema_script_checks_and_writes_both_schemas(tmp_path):
+    script = [sys.executable, str(ROOT / "scripts" / "generate_schemas.py")]
+    assert subprocess.run([*script, "--check"], capture_output=True, check=False).returncode == 0
+    stale = subprocess.run([*script, "--check", "--dir", str(tmp_path)], capture_output=True, text=True, check=False)
+    assert stale.returncode == 1 and stale.stdout.count("out of date") == 2
+    subprocess.run([*script, "--dir", str(tmp_path)], capture_output=True, check=True)
+    assert (tmp_path / WORLD_SCHEMA_FILE).read_text(encoding="utf-8") == world_schema_text()
+    assert (tmp_path / "world-model.schema.json").read_text(encoding="utf-8") == (
+        ROOT / "schemas" / "world-model.schema.json"
+    ).read_text(encoding="utf-8")
+    assert subprocess.run([*script, "--check", "--dir", str(tmp_path)], capture_output=True).returncode == 0
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "worlds").glob("*.yaml")), ids=lambda p: p.name)
+def test_shipped_worlds_meet_the_committed_schema_and_name_it(path):
+    schema = committed_schema()
     jsonschema.Draft202012Validator.check_schema(schema)
-    for name in world_names():
-        data = yaml.safe_load(find_world(name).read_text(encoding="utf-8"))
-        jsonschema.validate(data, schema)
-    with pytest.raises(jsonschema.ValidationError):
-        jsonschema.validate({**yaml.safe_load(box_text()), "colour": "red"}, schema)
-    assert json.loads(json.dumps(schema)) == schema
+    text = path.read_text(encoding="utf-8")
+    assert list(jsonschema.Draft202012Validator(schema).iter_errors(yaml.safe_load(text))) == []
+    assert text.splitlines()[0] == f"# yaml-language-server: $schema=../schemas/{WORLD_SCHEMA_FILE}"
+    assert (path.parent / f"../schemas/{WORLD_SCHEMA_FILE}").resolve().is_file()
+
+
+@pytest.mark.parametrize(
+    ("name", "complaint"),
+    [
+        ("world_unknown_field.yaml", "'roof' was unexpected"),
+        ("world_bad_colour.yaml", "300 is greater than the maximum of 255"),
+        ("world_colour_name.yaml", "'green' is not of type 'array'"),
+        ("world_negative_size.yaml", "-48.0 is less than or equal to the minimum of 0"),
+        ("world_no_walls.yaml", "'walls' is a required property"),
+        ("world_one_action.yaml", "is too short"),
+        ("world_wrong_version.yaml", "1 was expected"),
+        ("world_wrong_kind.yaml", "'world' was expected"),
+        ("world_duplicate_label.yaml", None),
+        ("world_goal_outside.yaml", None),
+    ],
+)
+def test_the_schema_refuses_what_it_can_and_sbl_check_the_rest(name, complaint):
+    data = yaml.safe_load((ROOT / "tests" / "data" / "bad" / name).read_text(encoding="utf-8"))
+    messages = [error.message for error in jsonschema.Draft202012Validator(committed_schema()).iter_errors(data)]
+    if complaint is None:
+        assert messages == []
+    else:
+        assert any(complaint in message for message in messages), messages
 
 
 def test_models_are_frozen_and_strict():

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/world.schema.json
 # The paper's box with its robot inverted (section VII.A): forward and backward swapped, the image mirrored.
 # Lengths in inches, angles in degrees; headings counter-clockwise from +x (east).
 # The box spans 0 <= x <= 48, 0 <= y <= 48; the north wall is at y = 48.

@@ -1,10 +1,16 @@
-"""``sbl check FILE...``: validate world-model files, every problem located.
+"""``sbl check FILE...``: validate world-model files and world files, every problem located.
 
 ::
 
-    sbl check models/box.yaml models/box.json rules.sbl
+    sbl check models/box.yaml models/box.json rules.sbl worlds/box.yaml
 
-Reads each file by its extension (``.yaml``/``.yml``, ``.json``, ``.sbl``).
+The extension says how a file is written (``.yaml``/``.yml``, ``.json``,
+``.sbl``); its content says what it is. A YAML or JSON file whose top-level
+mapping has ``sbl: world-model`` is a world-model file; one with
+``kind: world`` is a world file (a simulated box, ``docs/robot.md``); a
+``.sbl`` file is always a world model. Anything else is reported as neither,
+naming both tags.
+
 Prints one line per problem, ``FILE:LINE:COL: message``, and ``FILE: ok`` for
 each valid file (nothing with ``-q``), all on standard output. Exit status 0
 when every file is valid, 1 when any problem was found (a missing file, a
@@ -13,21 +19,40 @@ usage error. This output is a stable contract: scripts read it.
 
 Each model that loads is then given to every function in :data:`CHECKERS`,
 which later issues extend (proving that each complementary pair is
-complementary, for one).
+complementary, for one). World files are read by
+:func:`sbl_engine.robot.worldfile.world_from_located`, imported only when a
+world file is met, so checking models never loads the simulator (pymunk, OpenCV).
 """
 
 from __future__ import annotations
 
 import argparse
 from collections.abc import Callable
+from typing import Literal
 
 from sbl_rules import LocatedError, Problem, SblError, WorldModel
-from sbl_rules.io import UnknownFormatError, format_of, load_model, read_text, rule_positions
+from sbl_rules.errors import ModelFileError
+from sbl_rules.io import (
+    Locator,
+    UnknownFormatError,
+    format_of,
+    load_located,
+    loads,
+    model_from_located,
+    read_text,
+    rule_positions,
+)
 
-__all__ = ["CHECKERS", "Checker", "check_file", "prove_pairs", "register", "run"]
+__all__ = ["CHECKERS", "Checker", "FileKind", "check_file", "file_kind", "prove_pairs", "register", "run"]
 
 Checker = Callable[[WorldModel, str], list[Problem]]
 """A per-model verifier: ``(model, source) -> problems`` (empty when the model passes)."""
+
+FileKind = Literal["model", "world"]
+"""What a file holds: a world model of rules, or a world for the simulated robot."""
+
+_MODEL_TAG = "sbl: world-model"
+_WORLD_TAG = "kind: world"
 
 
 def prove_pairs(model: WorldModel, source: str) -> list[Problem]:
@@ -48,25 +73,72 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     """Add ``check`` to the ``sbl`` parser."""
     parser = subparsers.add_parser(
         "check",
-        help="validate world-model files (.yaml, .yml, .json, .sbl)",
-        description="Validate world-model files: print FILE:LINE:COL: message for each problem and "
+        help="validate world-model files (.yaml, .yml, .json, .sbl) and world files",
+        description="Validate world-model files and world files, told apart by their content "
+        f"({_MODEL_TAG} or {_WORLD_TAG}): print FILE:LINE:COL: message for each problem and "
         "FILE: ok for each valid file; exit 0 when all are valid, 1 otherwise.",
     )
-    parser.add_argument("files", nargs="+", metavar="FILE", help="a world-model file")
+    parser.add_argument("files", nargs="+", metavar="FILE", help="a world-model file or a world file")
     parser.add_argument("-q", "--quiet", action="store_true", help="print problems only, no 'FILE: ok' lines")
     parser.set_defaults(handler=run)
 
 
+def file_kind(data: object, locator: Locator) -> FileKind:
+    """Whether located ``data`` is a world-model file or a world file, by its top-level tag.
+
+    A mapping with an ``sbl`` key is a model (whatever its value: the model
+    reader says what is wrong with it), one with a ``kind`` key a world.
+
+    Raises:
+        ModelFileError: the data is neither, located at its top.
+    """
+    if isinstance(data, dict) and "sbl" in data:
+        return "model"
+    if isinstance(data, dict) and "kind" in data:
+        return "world"
+    if isinstance(data, dict):
+        message = f"neither a world-model file ({_MODEL_TAG}) nor a world file ({_WORLD_TAG}): it has neither key"
+    else:
+        found = "a list" if isinstance(data, tuple) else f"the value {data!r}"[:60]
+        message = (
+            f"a world-model file holds a mapping ({_MODEL_TAG}, version: 1, ...), "
+            f"and so does a world file ({_WORLD_TAG}, ...), not {found}"
+        )
+    raise ModelFileError([*locator.problems, locator.problem((), message)])
+
+
+def _load(path: str) -> WorldModel | None:
+    """The model in the file ``path``, or ``None`` for a valid world file.
+
+    Raises:
+        LocatedError: the file cannot be read, is neither kind, or is not valid.
+        UnknownFormatError: the extension names no format.
+    """
+    text = read_text(path)
+    syntax = format_of(path)
+    if syntax == "sbl":
+        return loads(text, syntax, source=path)
+    data, locator = load_located(text, path, syntax=syntax)
+    if file_kind(data, locator) == "model":
+        return model_from_located(data, locator)
+    from sbl_engine.robot.worldfile import world_from_located
+
+    world_from_located(data, locator)
+    return None
+
+
 def check_file(path: str) -> list[Problem]:
-    """Every problem of the model file ``path``: reading it, then each checker's."""
+    """Every problem of the file ``path``: reading it, then each checker's when it holds a model."""
     try:
-        model = load_model(path)
+        model = _load(path)
     except LocatedError as error:
         return list(error.problems)
     except UnknownFormatError as error:
         return [Problem(path, 1, 1, str(error).removeprefix(f"{path}: "))]
     except SblError as error:
         return [Problem(path, 1, 1, str(error))]
+    if model is None:
+        return []
     problems: list[Problem] = []
     for checker in CHECKERS:
         problems.extend(checker(model, path))

@@ -2,26 +2,46 @@
 
 ::
 
-    sbl world show box --goal red-blue -o red-blue.png
-    sbl world show box --pose 24 24 90 -o middle.png
+    sbl world show box --goal red-blue --out red-blue.png
+    sbl world show box --pose 24,24,90 --out middle.png
     sbl world show worlds/box-inverted.yaml --seed 3 -o start.png
 
 Writes one PNG of three panels (the box from above with the robot, its camera
 rays and range beam; the camera image; its segmentation into features) and
 prints the observation, one line per feature (``OBJ1 (red): size=28720 x=76
 y=90``) and per sensor (``Range: 100``). Without ``--goal`` or ``--pose`` the
-robot stands at the world's start pose for ``--seed``. A bad world, goal or
-pose exits 2 with a located message.
+robot stands at the world's start pose for ``--seed``. ``--pose X,Y,THETA``
+is one argument: inches from the west and south walls and a heading in
+degrees counter-clockwise from east. A malformed ``--pose`` is a usage error
+(exit 2); a bad world, goal or pose, or an output that cannot be written, exits 2
+with a message (located in the world file when the file is at fault). The
+simulator is imported only when the command runs, so other commands stay light.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 
-from ..robot import Pose, RobotEnvironment, load_world
-from ..robot.show import render_panels, save_png
+from sbl_rules import SblError
 
-__all__ = ["register", "show"]
+__all__ = ["parse_pose", "register", "show"]
+
+
+def parse_pose(text: str) -> tuple[float, float, float]:
+    """``"10,20,45"`` as ``(10.0, 20.0, 45.0)``: x, y (inches) and heading (degrees).
+
+    Raises:
+        argparse.ArgumentTypeError: not three finite numbers separated by commas.
+    """
+    parts = text.split(",")
+    try:
+        values = tuple(float(part) for part in parts)
+    except ValueError:
+        values = ()
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f"expected X,Y,THETA (three numbers, e.g. 10,20,45), not {text!r}")
+    return values  # type: ignore[return-value]
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -42,15 +62,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     place = show_parser.add_mutually_exclusive_group()
     place.add_argument("--goal", metavar="NAME", help="stand at this goal scene's pose")
     place.add_argument(
-        "--pose", nargs=3, type=float, metavar=("X", "Y", "HEADING"), help="stand here (inches, degrees)"
+        "--pose", type=parse_pose, metavar="X,Y,THETA", help="stand here: inches from west and south, heading degrees"
     )
     show_parser.add_argument("--seed", type=int, default=0, help="seed of the start pose and the noise (default: 0)")
-    show_parser.add_argument("-o", "--output", required=True, metavar="PNG", help="where to write the picture")
+    show_parser.add_argument("--out", "-o", required=True, metavar="FILE.png", help="where to write the picture")
     show_parser.set_defaults(handler=show)
 
 
 def show(args: argparse.Namespace) -> int:
-    """Draw the robot at the requested pose to ``args.output`` and print what it perceives."""
+    """Draw the robot at the requested pose to ``args.out`` and print what it perceives."""
+    from ..robot import Pose, RobotEnvironment, load_world
+    from ..robot.show import render_panels, save_png
+
     env = RobotEnvironment(load_world(args.world), seed=args.seed)
     if args.goal is not None:
         env.place(env.goal_pose(args.goal))
@@ -58,9 +81,12 @@ def show(args: argparse.Namespace) -> int:
         env.place(Pose(*args.pose))
     observation = env.observe()
     image = env.env.last_observation["image"]
-    save_png(args.output, render_panels(env.world, env.pose, env.perceptor, image, dict(observation.sensors)))
+    try:
+        save_png(args.out, render_panels(env.world, env.pose, env.perceptor, image, dict(observation.sensors)))
+    except OSError as error:
+        raise SblError(f"{args.out}: cannot write the picture: {error.strerror or error}") from None
     pose = env.pose
-    print(f"wrote {args.output}: world {env.world.name}, pose x={pose.x:.2f} y={pose.y:.2f} heading={pose.heading:.1f}")
+    print(f"wrote {args.out}: world {env.world.name}, pose x={pose.x:.2f} y={pose.y:.2f} heading={pose.heading:.1f}")
     for name, state in observation.features.items():
         print(f"{name} ({env.perceptor.alias(name)}): size={state.size} x={state.x} y={state.y}")
     for name, reading in observation.sensors.items():

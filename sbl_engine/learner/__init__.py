@@ -1,1 +1,67 @@
-"""Placeholder until this package lands."""
+"""The surprise-based learner of section VI: Algorithm 1, one module a step.
+
+* :mod:`.surprise` — surprise analysis (VI.A): the most significant change;
+* :mod:`.creation` — rule creation (VI.C, eq. 4);
+* :mod:`.selection` and :mod:`.memory` — rule selection (VI.D) over an indexed rule store;
+* :mod:`.validation` — rule validation (VI.D);
+* :mod:`.splitting` — rule splitting (VI.E, eqs. 5, 6);
+* :mod:`.refinement` — rule refinement (VI.F, eqs. 7-10);
+* :mod:`.abstraction` — rule abstraction (VI.G);
+* :mod:`.cycle` — one learning cycle (lines 14, 18-31 of Algorithm 1);
+* :mod:`.acting` — action selection: exploration, the plan, an operator;
+* :mod:`.agent` — the loop of Algorithm 1 with goals and planning;
+* :mod:`.events` and :mod:`.state` — what happens, and what is saved.
+"""
+
+from .acting import ActionContext, Operator, console_operator
+from .agent import Agent, Subscriber
+from .cycle import CycleOutcome, Learner
+from .events import (
+    ActionChosen,
+    Event,
+    GoalReached,
+    GoalSet,
+    NoChange,
+    PlanAbandoned,
+    PlanFound,
+    PlanNotFound,
+    PredictionSucceeded,
+    RuleAbstracted,
+    RuleCreated,
+    RuleRefined,
+    RuleSplit,
+    Surprise,
+    SurpriseUnexplained,
+)
+from .memory import RuleMemory
+from .state import Counters, LearnerState
+from .surprise import Significance
+
+__all__ = [
+    "ActionChosen",
+    "ActionContext",
+    "Agent",
+    "Counters",
+    "CycleOutcome",
+    "Event",
+    "GoalReached",
+    "GoalSet",
+    "Learner",
+    "LearnerState",
+    "NoChange",
+    "Operator",
+    "PlanAbandoned",
+    "PlanFound",
+    "PlanNotFound",
+    "PredictionSucceeded",
+    "RuleAbstracted",
+    "RuleCreated",
+    "RuleMemory",
+    "RuleRefined",
+    "RuleSplit",
+    "Significance",
+    "Subscriber",
+    "Surprise",
+    "SurpriseUnexplained",
+    "console_operator",
+]

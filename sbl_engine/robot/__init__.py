@@ -6,7 +6,13 @@ physics of the robot's body (:mod:`.physics`, pymunk); its camera
 world's noise in :class:`Simulator`; the Gymnasium environment
 (:class:`BoxWorldEnv`, id ``sbl/BoxWorld-v0``, registered on import); the
 perceptor (:mod:`.perceptor`, OpenCV); and the SBL environment the learner
-uses (:class:`RobotEnvironment`). The engine core never imports this package.
+uses (:class:`RobotEnvironment`), which :class:`RecordingEnvironment` wraps to
+record a run as an animated GIF (:mod:`.recording`). The engine core never
+imports this package.
+
+Importing it registers :data:`ENV_ID` with Gymnasium (1.x reads no plugin
+entry points); ``gymnasium.make("sbl_engine.robot:sbl/BoxWorld-v0")`` imports
+it on demand.
 """
 
 from .adapter import RANGE_SENSOR, RobotEnvironment
@@ -17,6 +23,7 @@ from .goals import sees_goal
 from .gym_env import ENV_ID, BoxWorldEnv, register_envs
 from .perceptor import Perceptor
 from .range_sensor import RangeSensor
+from .recording import PanelRecorder, RecordingEnvironment
 from .simulator import Simulator
 from .worldfile import WorldFile, load_world, parse_world, world_json_schema, world_names
 
@@ -25,9 +32,11 @@ __all__ = [
     "RANGE_SENSOR",
     "BoxWorldEnv",
     "Camera",
+    "PanelRecorder",
     "Perceptor",
     "Pose",
     "RangeSensor",
+    "RecordingEnvironment",
     "RobotEnvironment",
     "RobotError",
     "Simulator",

@@ -100,6 +100,12 @@ class Perceptor:
         self.settings = settings
         self._memory: list[Prototype] = []
 
+    def copy(self) -> Perceptor:
+        """A perceptor with the same settings and memory; what it learns is its own."""
+        twin = Perceptor(self.settings)
+        twin._memory = list(self._memory)
+        return twin
+
     @property
     def memory(self) -> tuple[Prototype, ...]:
         """The features seen so far, in order of first sight."""

@@ -33,13 +33,17 @@ __all__ = ["Simulator", "wire_actions"]
 def wire_actions(world: WorldFile, action_set: str | None = None) -> tuple[tuple[str, Action], ...]:
     """Each label of ``action_set`` with the motor command it runs, after the world's swaps.
 
+    A swap whose labels are both outside the set leaves it alone.
+
     Raises:
-        RobotError: no such action set, or a swap names a label outside it.
+        RobotError: no such action set, or a swap names one label of the set and one outside it.
     """
     actions = world.actions(action_set)
     by_label = {action.label: action for action in actions}
     wired = dict(by_label)
     for first, second in world.noise.swapped_actions:
+        if first not in by_label and second not in by_label:
+            continue
         if first not in by_label or second not in by_label:
             raise RobotError(f"world {world.name}: swapped_actions {first}/{second} are not both in this action set")
         wired[first], wired[second] = by_label[second], by_label[first]

@@ -9,8 +9,11 @@ inches and angles in degrees; headings count counter-clockwise from the
 with the north wall at ``y = depth``.
 
 The top-level ``kind: world`` tag tells world files from model files by
-content. Every model is strict (unknown keys, NaN and infinity are errors)
-and frozen.
+content (``sbl check`` reads both). Every model is strict (unknown keys, NaN
+and infinity are errors) and frozen, and what makes no sense across fields
+(an action set of one, a goal outside the box, ...) is refused at the node at
+fault. The JSON Schema, ``schemas/world.schema.json``, is generated from these
+models (:func:`world_json_schema`, by ``scripts/generate_schemas.py``).
 
 >>> world = load_world("box")
 >>> world.kind, world.walls.north, [a.label for a in world.actions()]
@@ -19,20 +22,23 @@ and frozen.
 
 from __future__ import annotations
 
+import json
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from sbl_rules.ast import check_name
-from sbl_rules.errors import ModelError
-from sbl_rules.io import custom_error, load_located, validate_located
+from sbl_rules.errors import ModelError, ModelFileError
+from sbl_rules.io import Locator, custom_error, load_located, validate_located
 
 from .errors import RobotError
 
 __all__ = [
     "WORLD_FORMAT_VERSION",
+    "WORLD_KIND",
+    "WORLD_SCHEMA_FILE",
     "Action",
     "ActuationNoise",
     "BoxSize",
@@ -50,12 +56,20 @@ __all__ = [
     "find_world",
     "load_world",
     "parse_world",
+    "world_from_located",
     "world_json_schema",
     "world_names",
+    "world_schema_text",
 ]
 
 WORLD_FORMAT_VERSION = 1
 """The version of the world file format this module reads and writes."""
+
+WORLD_KIND: Literal["world"] = "world"
+"""The value of the top-level ``kind`` key that marks a world file."""
+
+WORLD_SCHEMA_FILE = "world.schema.json"
+"""The name of the world file's JSON Schema in ``schemas/``."""
 
 
 class _Strict(BaseModel):
@@ -202,7 +216,9 @@ class NoiseSettings(_Strict):
     lighting: NonNegative = 0.0
     """Standard deviation of a per-frame relative change of the light's brightness."""
     swapped_actions: tuple[tuple[str, str], ...] = ()
-    """Pairs of action labels whose motor commands are exchanged (e.g. forward with backward)."""
+    """Pairs of action labels whose motor commands are exchanged (e.g. forward with backward).
+
+    An action set holds both labels of a pair or neither; a set with neither is not affected."""
     mirrored_image: bool = False
     """Flip the camera image left to right, as the paper's inverted sensor."""
 
@@ -210,8 +226,8 @@ class NoiseSettings(_Strict):
 class Action(_Strict):
     """One motor command behind a label: exactly one of ``drive`` and ``turn``."""
 
-    label: str
-    """The name the learner sees; it tells it nothing about the command."""
+    label: Annotated[str, Field(json_schema_extra={"pattern": "^[A-Za-z_][A-Za-z0-9_]*$"})]
+    """The name the learner sees (an identifier); it tells it nothing about the command."""
     drive: Real | None = None
     """Drive this many inches along the heading (negative: backwards)."""
     turn: Real | None = None
@@ -225,6 +241,10 @@ class Action(_Strict):
             raise custom_error(str(error), [(("label",), str(error), None, None)]) from None
         if (self.drive is None) == (self.turn is None):
             raise custom_error(f"action {self.label}: give exactly one of drive and turn")
+        command = "drive" if self.drive is not None else "turn"
+        if getattr(self, command) == 0:
+            message = f"action {self.label}: a {command} of 0 does nothing"
+            raise custom_error(message, [((command,), message, None, None)])
         return self
 
 
@@ -237,6 +257,9 @@ class GoalTolerance(_Strict):
     """Largest difference of a feature's centroid x or y, pixels."""
     sensor: NonNegative = 20.0
     """Largest difference of a scalar sensor's reading, counts."""
+
+
+_TOO_FEW_ACTIONS = "an action set needs at least two actions: with one there is nothing to choose"
 
 
 class WorldFile(_Strict):
@@ -258,7 +281,7 @@ class WorldFile(_Strict):
     range_sensor: RangeSensorSpec = RangeSensorSpec()
     physics: PhysicsSettings = PhysicsSettings()
     perceptor: PerceptorSettings = PerceptorSettings()
-    action_sets: dict[str, tuple[Action, ...]]
+    action_sets: dict[str, Annotated[tuple[Action, ...], Field(json_schema_extra={"minItems": 2})]]
     """Named sets of actions; a learner is given one set."""
     default_action_set: str
     noise: NoiseSettings = NoiseSettings()
@@ -275,23 +298,53 @@ class WorldFile(_Strict):
 
     def _inconsistencies(self) -> list[tuple[tuple[str | int, ...], str]]:
         """What is wrong across fields, each with the path of the offending node."""
+        return [*self._action_problems(), *self._placement_problems()]
+
+    def _action_problems(self) -> list[tuple[tuple[str | int, ...], str]]:
         found: list[tuple[tuple[str | int, ...], str]] = []
         if self.default_action_set not in self.action_sets:
             found.append((("default_action_set",), f"{self.default_action_set!r} is not among the action_sets"))
         labels: set[str] = set()
         for name, actions in self.action_sets.items():
             seen = [a.label for a in actions]
-            if not actions:
-                found.append((("action_sets", name), "an action set needs at least one action"))
-            elif len(set(seen)) != len(seen):
-                found.append((("action_sets", name), "an action set lists a label twice"))
+            repeated = [index for index, label in enumerate(seen) if label in seen[:index]]
+            if len(actions) < 2:
+                found.append((("action_sets", name), _TOO_FEW_ACTIONS))
+            elif repeated:
+                where = ("action_sets", name, repeated[0], "label")
+                found.append((where, f"an action set lists the label {seen[repeated[0]]} twice"))
             labels.update(seen)
-        for index, pair in enumerate(self.noise.swapped_actions):
-            if pair[0] == pair[1] or not set(pair) <= labels:
-                found.append((("noise", "swapped_actions", index), "needs two different labels of the action_sets"))
+        return [*found, *self._swap_problems(labels)]
+
+    def _swap_problems(self, labels: set[str]) -> list[tuple[tuple[str | int, ...], str]]:
+        found: list[tuple[tuple[str | int, ...], str]] = []
+        for index, (first, second) in enumerate(self.noise.swapped_actions):
+            where = ("noise", "swapped_actions", index)
+            if first == second or not {first, second} <= labels:
+                found.append((where, "needs two different labels of the action_sets"))
+                continue
+            for name, actions in self.action_sets.items():
+                present = [label for label in (first, second) if label in {a.label for a in actions}]
+                if len(present) == 1:
+                    found.append((where, f"swaps {first} with {second}, but action set {name!r} has only {present[0]}"))
+        return found
+
+    def _placement_problems(self) -> list[tuple[tuple[str | int, ...], str]]:
+        found: list[tuple[tuple[str | int, ...], str]] = []
         margin, box = self.robot.radius, self.box
+        if 2 * margin >= min(box.width, box.depth):
+            message = f"a robot of radius {margin} does not fit in the {box.width} x {box.depth} box"
+            found.append((("robot", "radius"), message))
+        if self.range_sensor.resolution >= self.range_sensor.max_range:
+            found.append((("range_sensor", "resolution"), "the resolution must be finer than max_range"))
+
+        def inside(pose: PoseSpec) -> bool:
+            return margin <= pose.x <= box.width - margin and margin <= pose.y <= box.depth - margin
+
+        if isinstance(self.robot.start, PoseSpec) and not inside(self.robot.start):
+            found.append((("robot", "start"), "the start pose puts the robot outside the box"))
         for name, pose in self.goals.items():
-            if not (margin <= pose.x <= box.width - margin and margin <= pose.y <= box.depth - margin):
+            if not inside(pose):
                 found.append((("goals", name), f"goal {name!r} puts the robot outside the box"))
         return found
 
@@ -309,12 +362,29 @@ class WorldFile(_Strict):
             raise RobotError(f"world {self.name}: no action set {name!r} (known: {known})") from None
 
 
-def world_json_schema() -> dict:
-    """The JSON Schema of :class:`WorldFile`, for ``schemas/world.schema.json``."""
-    schema = WorldFile.model_json_schema()
-    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
-    schema["title"] = "sbl world file"
-    return schema
+def world_json_schema() -> dict[str, Any]:
+    """The JSON Schema (draft 2020-12) of :class:`WorldFile`, as ``schemas/world.schema.json`` holds it.
+
+    Editors use it for completion (a world file may name it on its first line,
+    ``# yaml-language-server: $schema=../schemas/world.schema.json``); ``sbl
+    check`` remains the reference, since NaN, cross-field rules (goals inside
+    the box, swapped labels that exist) and duplicate keys are beyond a schema.
+    """
+    body = WorldFile.model_json_schema()
+    header = {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "sbl world file",
+        "description": "A simulated box world for the SBL robot (docs/robot.md).",
+        "$comment": "Generated by python scripts/generate_schemas.py from sbl_engine.robot.worldfile; do not edit.",
+    }
+    body.pop("title", None)
+    body.pop("description", None)
+    return {**header, **body}
+
+
+def world_schema_text() -> str:
+    """The world schema as the committed file holds it: two-space indents, a final newline."""
+    return json.dumps(world_json_schema(), indent=2, ensure_ascii=False) + "\n"
 
 
 def _worlds_dir() -> Path | None:
@@ -362,11 +432,30 @@ def load_world(name_or_path: str | Path) -> WorldFile:
     return parse_world(path.read_text(encoding="utf-8"), str(path))
 
 
-def parse_world(text: str, source: str = "<world>") -> WorldFile:
+def parse_world(text: str, source: str = "<world>", *, syntax: Literal["yaml", "json"] = "yaml") -> WorldFile:
     """Parse and validate the text of a world file; errors name ``source:line:col``.
 
     Raises:
-        sbl_rules.ModelFileError: the text is not valid YAML or not a valid world.
+        sbl_rules.ModelFileError: the text is not valid YAML (or JSON) or not a valid world.
     """
-    data, locator = load_located(text, source)
+    return world_from_located(*load_located(text, source, syntax=syntax))
+
+
+def world_from_located(data: object, locator: Locator) -> WorldFile:
+    """The world in located ``data`` (from :func:`sbl_rules.io.load_located`), validated.
+
+    A ``kind`` other than ``world`` and a ``format_version`` this sbl cannot
+    read are reported alone, since the rest of such a file means something else.
+
+    Raises:
+        sbl_rules.ModelFileError: every problem, ``FILE:LINE:COL: message``.
+    """
+    if isinstance(data, dict):
+        kind, version = data.get("kind"), data.get("format_version")
+        if isinstance(kind, str) and kind != WORLD_KIND:
+            message = f"not a world file: kind is {kind!r}, a world file has kind: {WORLD_KIND}"
+            raise ModelFileError([*locator.problems, locator.problem(("kind",), message)])
+        if type(version) is int and version != WORLD_FORMAT_VERSION:
+            message = f"unsupported world format version {version}: this sbl reads version {WORLD_FORMAT_VERSION}"
+            raise ModelFileError([*locator.problems, locator.problem(("format_version",), message)])
     return validate_located(WorldFile, data, locator)

@@ -26,6 +26,7 @@ from .formats import (
     loads,
     loads_json,
     loads_yaml,
+    model_from_located,
     read_text,
     save_model,
 )
@@ -54,6 +55,7 @@ __all__ = [
     "loads",
     "loads_json",
     "loads_yaml",
+    "model_from_located",
     "read_text",
     "rule_positions",
     "save_model",

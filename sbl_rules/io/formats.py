@@ -36,6 +36,7 @@ __all__ = [
     "loads",
     "loads_json",
     "loads_yaml",
+    "model_from_located",
     "read_text",
     "save_model",
 ]
@@ -103,7 +104,8 @@ def _check_size(text: str, source: str) -> None:
         raise ModelFileError([Problem(source, 1, 1, f"the text is longer than {MAX_FILE_SIZE} characters, the limit")])
 
 
-def _model(data: object, locator: Locator) -> WorldModel:
+def model_from_located(data: object, locator: Locator) -> WorldModel:
+    """The world model in located ``data`` (from :func:`~.located.load_located`), every problem located."""
     early = list(locator.problems)
     if not isinstance(data, dict):
         found = "a list" if isinstance(data, tuple) else f"the value {data!r}"[:60]
@@ -134,7 +136,7 @@ def loads_yaml(text: str, *, source: str = "<string>") -> WorldModel:
     """
     _check_size(text, source)
     data, locator = load_located(text, source, syntax="yaml")
-    return _model(data, locator)
+    return model_from_located(data, locator)
 
 
 def loads_json(text: str, *, source: str = "<string>") -> WorldModel:
@@ -145,7 +147,7 @@ def loads_json(text: str, *, source: str = "<string>") -> WorldModel:
     """
     _check_size(text, source)
     data, locator = load_located(text, source, syntax="json")
-    return _model(data, locator)
+    return model_from_located(data, locator)
 
 
 class _Flow(tuple):  # type: ignore[type-arg]

@@ -1,0 +1,419 @@
+"""The loop of Algorithm 1: act, observe, learn, plan — one continuous life.
+
+Each :meth:`Agent.step` performs one action:
+
+1. if there is a goal and no plan (or the plan's next rules no longer match),
+   plan (lines 4-7); the next action comes from the plan (line 9), else from
+   exploration (line 11); an operator may confirm or override it;
+2. select the prediction rules of that action that match now (line 14);
+3. perform it and observe (lines 16-17);
+4. learn from the instance (lines 18-31, :class:`~.cycle.Learner`);
+5. keep or drop the plan: it is dropped on a surprise, when the outcome is not
+   the step's expected observation (by the scene matcher, uncertain features
+   aside), and when it runs out; a new one is sought at the next step while the
+   goal stands. A step that diverged is remembered with the observation it was
+   taken from, and the planner avoids it until the goal changes: abstract rules
+   are never validated, so nothing else would stop the same hope being planned
+   again. After ``patience`` plans in a row were dropped or not found, the agent explores
+   for ``detour`` actions before it plans again, so that learning can mend the
+   rules the plans relied on;
+6. when the goal is seen, it is reached and cleared.
+
+Goals may be given before, during or after learning and changed at any time
+(:meth:`Agent.set_goal`). Everything is deterministic for a seed; the whole
+state saves and resumes exactly (:meth:`Agent.to_model`, :meth:`Agent.state`,
+:meth:`Agent.resume`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from sbl_engine.environment import Environment, check_actions
+from sbl_engine.semantics import holds
+from sbl_rules import DEFAULT_PRIORITY, Clause, ModelError, Observation, Provenance, Rule, WorldModel
+from sbl_rules.ops import Op
+
+from ..planning.goals import Goal, GoalCondition, GoalScene, SceneMatcher, ToleranceMatcher, as_goal
+from ..planning.planner import DEFAULT_SETTINGS, Plan, PlannerSettings, PlanStep, Transition, search, settled
+from .acting import EXPLORATION, ActionContext, Operator, Pending, consult, explore
+from .cycle import Learner
+from .events import ActionChosen, Event, GoalReached, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Source
+from .memory import RuleMemory
+from .state import COUNTED, Counters, LearnerState, generator, generator_fields
+from .surprise import EXACT, Significance
+
+__all__ = ["FAILED_TRANSITIONS", "Agent", "Subscriber"]
+
+FAILED_TRANSITIONS = 64
+"""How many plan steps that diverged the agent remembers, to plan around them (the oldest go first)."""
+
+Subscriber = Callable[[Event], None]
+"""Receives every event as it happens."""
+
+
+class Agent:
+    """A surprise-based learner acting in an environment.
+
+    Args:
+        environment: the world, seen only through observations and action labels.
+        seed: the seed of the random generator (PCG64).
+        priority: the surprise-analysis operator priority (the model's, when one is given).
+        model: rules to start from (with their instances).
+        state: a saved :class:`LearnerState` to resume from (see :meth:`resume`).
+        exploration: ``"biased"`` (default) or ``"random"``.
+        operator: confirms or overrides each action (section VII.E).
+        goal: a goal scene (:class:`~sbl_rules.Observation`), a condition clause, or a goal.
+        verify: prove every split, refinement and abstraction (raises on a violated identity).
+        matcher: decides when a goal scene counts as seen (default :class:`ToleranceMatcher`).
+        planner: the planner's bounds.
+        semantic_duplicates: compare new rules with stored ones by the prover's equivalence too.
+        world: the world's name, for the model's provenance.
+        patience: how many plans in a row may fail before the agent explores instead.
+        detour: how many exploratory actions it then takes before planning again.
+        significance: the smallest differences surprise analysis notices (none by default).
+
+    Raises:
+        ModelError: the environment's actions are unusable, or the model's rules
+            use actions the environment does not offer.
+    """
+
+    def __init__(
+        self,
+        environment: Environment,
+        *,
+        seed: int = 0,
+        priority: tuple[Op, ...] = DEFAULT_PRIORITY,
+        model: WorldModel | None = None,
+        state: LearnerState | None = None,
+        exploration: str = "biased",
+        operator: Operator | None = None,
+        goal: Goal | Observation | Clause | None = None,
+        verify: bool = False,
+        matcher: SceneMatcher | None = None,
+        planner: PlannerSettings = DEFAULT_SETTINGS,
+        semantic_duplicates: bool = True,
+        world: str | None = None,
+        patience: int = 3,
+        detour: int = 3,
+        significance: Significance = EXACT,
+    ) -> None:
+        if exploration not in EXPLORATION:
+            raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
+        self._env = environment
+        self._actions = check_actions(environment)
+        rules = model.rules if model is not None else ()
+        _check_rule_actions(rules, self._actions)
+        self._memory = RuleMemory(rules)
+        self._provenance = model.provenance if model is not None else Provenance(world=world, seed=seed)
+        self._learner = Learner(
+            self._memory,
+            model.priority if model is not None else priority,
+            next_rule_id=_next_number(rules),
+            verify=verify,
+            semantic_duplicates=semantic_duplicates,
+            significance=significance,
+        )
+        self._exploration, self._operator = exploration, operator
+        self._matcher: SceneMatcher = matcher if matcher is not None else ToleranceMatcher()
+        self._planner = planner
+        if patience < 1 or detour < 0:
+            raise ModelError("patience must be at least 1 and detour not negative")
+        self._patience, self._detour = patience, detour
+        self._setbacks = 0
+        self._exploring = 0
+        self._subscribers: list[Subscriber] = []
+        self._counts = {"actions": 0, "plans": 0, "goals_reached": 0}
+        self._plan: list[PlanStep] = []
+        self._pending: Pending = (None, 0)
+        self._plan_failed: tuple[int, Observation] | None = None
+        self._failed: list[Transition] = []
+        self._goal: Goal | None = None
+        if state is None:
+            self._seed = seed
+            self._rng = np.random.Generator(np.random.PCG64(seed))
+            self._observation = environment.observe()
+            self.set_goal(goal)
+        else:
+            self._restore(state)
+
+    @classmethod
+    def resume(cls, model: WorldModel, state: LearnerState, environment: Environment, **settings: object) -> Agent:
+        """An agent that goes on exactly where the one that saved ``model`` and ``state`` stopped.
+
+        The environment must be restored to the pose it had; ``settings`` are
+        the keyword arguments of the constructor that are not saved
+        (exploration, operator, verify, matcher, planner, semantic_duplicates, patience, detour,
+        significance).
+        """
+        return cls(environment, model=model, state=state, **settings)  # type: ignore[arg-type]
+
+    def _restore(self, state: LearnerState) -> None:
+        self._seed = state.seed
+        self._rng = generator(state)
+        self._learner.next_rule_id = state.next_rule_id
+        for name, value in state.counters().items():
+            if name in self._counts:
+                self._counts[name] = value
+            else:
+                self._learner.counts[name] = value
+        self._observation = state.observation if state.observation is not None else self._env.observe()
+        if state.goal_scene is not None:
+            self._goal = GoalScene(state.goal_scene)
+        elif state.goal_condition is not None:
+            self._goal = GoalCondition(state.goal_condition)
+        self._plan = list(state.plan)
+        self._pending = (state.explore_action, state.explore_remaining)
+        if state.plan_failed_at is not None and state.plan_failed_model is not None:
+            self._plan_failed = (state.plan_failed_model, state.plan_failed_at)
+        self._failed = [(obs, tuple(ids)) for obs, ids in state.failed_transitions]
+        self._setbacks, self._exploring = state.setbacks, state.exploring
+
+    @property
+    def actions(self) -> tuple[str, ...]:
+        """The environment's action labels."""
+        return self._actions
+
+    @property
+    def observation(self) -> Observation:
+        """The last observation."""
+        return self._observation
+
+    @property
+    def goal(self) -> Goal | None:
+        """The current goal, if any."""
+        return self._goal
+
+    @property
+    def plan(self) -> Plan | None:
+        """The remaining steps of the current plan, if any."""
+        return Plan(tuple(self._plan)) if self._plan else None
+
+    @property
+    def rules(self) -> tuple[Rule, ...]:
+        """The rules learned so far, in learning order."""
+        return self._memory.rules()
+
+    @property
+    def memory(self) -> RuleMemory:
+        """The rule store (for the planner and tools; change it only through learning)."""
+        return self._memory
+
+    @property
+    def counters(self) -> Counters:
+        """The counters of Table 2 (actions, predictions, surprises, rules) and more."""
+        abstract = sum(1 for rule in self._memory if rule.abstract)
+        counts = {**self._learner.counts, **self._counts}
+        return Counters(rules=len(self._memory), abstract_rules=abstract, **counts)
+
+    def subscribe(self, subscriber: Subscriber) -> Callable[[], None]:
+        """Send every event to ``subscriber``; returns a function that stops it."""
+        self._subscribers.append(subscriber)
+        return lambda: self._subscribers.remove(subscriber) if subscriber in self._subscribers else None
+
+    def _publish(self, events: list[Event], *new: Event) -> None:
+        for event in new:
+            events.append(event)
+            for subscriber in tuple(self._subscribers):
+                subscriber(event)
+
+    def observe(self) -> Observation:
+        """Read the environment again without acting, after it was changed from outside.
+
+        In the paper's set E the robot's motion was disabled and a human moved
+        it by hand; nothing is learned from such a move, since no action was
+        performed. The current plan is dropped (it was made for where the robot was).
+        """
+        self._observation = self._env.observe()
+        if self._plan:
+            self._plan = []
+            self._publish([], PlanAbandoned(self._counts["actions"], "moved"))
+        self._check_goal(self._counts["actions"], self._observation, False, [])
+        return self._observation
+
+    def set_goal(self, goal: Goal | Observation | Clause | None) -> None:
+        """Give a new goal (a scene, a condition clause), or clear it with ``None``.
+
+        The current plan is dropped; a goal already seen is reached at once.
+        """
+        events: list[Event] = []
+        self._set_goal(as_goal(goal), events)
+
+    def _set_goal(self, goal: Goal | None, events: list[Event]) -> None:
+        step = self._counts["actions"]
+        if self._plan:
+            self._plan = []
+            self._publish(events, PlanAbandoned(step, "goal"))
+        self._plan_failed = None
+        self._failed = []
+        self._setbacks = self._exploring = 0
+        self._goal = goal
+        if goal is not None:
+            self._publish(events, GoalSet(step, goal))
+            self._check_goal(step, self._observation, False, events)
+
+    def _check_goal(self, step: int, observation: Observation, by_plan: bool, events: list[Event]) -> bool:
+        goal = self._goal
+        if goal is None or not goal.reached(observation, self._matcher):
+            return False
+        self._counts["goals_reached"] += 1
+        self._goal, self._plan, self._plan_failed, self._failed = None, [], None, []
+        self._setbacks = self._exploring = 0
+        self._publish(events, GoalReached(step, goal, by_plan))
+        return True
+
+    def step(self) -> tuple[Event, ...]:
+        """Perform one action and learn from it; the events of this step, in order."""
+        events: list[Event] = []
+        step = self._counts["actions"]
+        before = self._observation
+        action, source, recommended, plan_step = self._choose(step, before, events)
+        selected = self._learner.select(action, before)
+        self._publish(events, ActionChosen(step, action, source, recommended, tuple(r.id for r in selected)))
+        self._env.perform(action)
+        after = self._env.observe()
+        self._counts["actions"] += 1
+        outcome = self._learner.learn(step, before, action, after, selected)
+        self._publish(events, *outcome.events)
+        self._observation = after
+        if not self._check_goal(step, after, source == "plan", events) and plan_step is not None:
+            self._follow(step, plan_step, outcome.surprised, before, after, events)
+        return tuple(events)
+
+    def run(self, max_actions: int, *, until_goal: bool = False) -> Counters:
+        """Perform up to ``max_actions`` actions; with ``until_goal``, stop when a goal is reached."""
+        for _ in range(max_actions):
+            events = self.step()
+            if until_goal and any(isinstance(event, GoalReached) for event in events):
+                break
+        return self.counters
+
+    def _choose(self, step: int, before: Observation, events: list[Event]) -> tuple[str, Source, str, PlanStep | None]:
+        if self._exploring > 0:
+            self._exploring -= 1
+        elif self._goal is not None:
+            self._ensure_plan(step, before, events)
+        plan_step = self._plan[0] if self._plan else None
+        source: Source
+        if plan_step is not None:
+            recommended, source = plan_step.action, "plan"
+        else:
+            recommended, self._pending = explore(self._exploration, self._rng, self._actions, self._pending)
+            source = "explore"
+        action = recommended
+        if self._operator is not None:
+            context = ActionContext(step, before, recommended, source, plan_step, self._actions)
+            action = consult(self._operator, context)
+            if action != recommended:
+                source = "operator"
+                if plan_step is not None:
+                    self._plan, plan_step = [], None
+                    self._publish(events, PlanAbandoned(step, "operator"))
+        return action, source, recommended, plan_step
+
+    def _ensure_plan(self, step: int, before: Observation, events: list[Event]) -> None:
+        if self._plan:
+            if self._applies(self._plan[0], before):
+                return
+            self._plan = []
+            self._publish(events, PlanAbandoned(step, "conditions"))
+        fingerprint = self._memory.fingerprint
+        if self._plan_failed == (fingerprint, before):
+            return
+        assert self._goal is not None
+        result = search(
+            self._memory,
+            before,
+            self._goal,
+            self._actions,
+            matcher=self._matcher,
+            settings=self._planner,
+            avoid=frozenset(self._failed),
+        )
+        if result.plan is None or not result.plan.steps:
+            self._plan_failed = (fingerprint, before)
+            self._publish(events, PlanNotFound(step, result.expanded))
+            self._setback()
+            return
+        self._plan_failed = None
+        self._plan = list(result.plan.steps)
+        self._counts["plans"] += 1
+        self._publish(events, PlanFound(step, result.plan))
+
+    def _applies(self, plan_step: PlanStep, observation: Observation) -> bool:
+        for rule_id in plan_step.rules:
+            rule = self._memory.get(rule_id)
+            if rule is None or rule.action != plan_step.action or not holds(rule.conditions, observation):
+                return False
+        return True
+
+    def _follow(
+        self, step: int, done: PlanStep, surprised: bool, before: Observation, after: Observation, events: list[Event]
+    ) -> None:
+        if self._plan and self._plan[0] is done:
+            self._plan.pop(0)
+        reason = None
+        if surprised:
+            reason = "surprise"
+        elif not self._matcher(after, settled(done.expected, done.uncertain, after)):
+            reason = "diverged"
+            self._failed = [*self._failed[-(FAILED_TRANSITIONS - 1) :], (before, done.rules)]
+        elif not self._plan:
+            reason = "finished"
+        if reason is not None:
+            self._plan = []
+            self._publish(events, PlanAbandoned(step, reason))
+            self._setback()
+
+    def _setback(self) -> None:
+        self._setbacks += 1
+        if self._setbacks >= self._patience:
+            self._setbacks, self._exploring = 0, self._detour
+
+    def to_model(self) -> WorldModel:
+        """The world model learned so far: every rule with its last successful instance."""
+        return WorldModel(
+            actions=self._actions,
+            priority=self._learner.priority,
+            rules=self._memory.rules(),
+            provenance=self._provenance,
+        )
+
+    def state(self) -> LearnerState:
+        """Everything else needed to resume exactly (see :class:`LearnerState`)."""
+        goal = self._goal
+        failed = self._plan_failed
+        counts = {**self._learner.counts, **self._counts}
+        return LearnerState(
+            seed=self._seed,
+            **generator_fields(self._rng),
+            next_rule_id=self._learner.next_rule_id,
+            **{name: counts[name] for name in COUNTED},
+            observation=self._observation,
+            goal_scene=goal.scene if isinstance(goal, GoalScene) else None,
+            goal_condition=goal.clause if isinstance(goal, GoalCondition) else None,
+            plan=tuple(self._plan),
+            explore_action=self._pending[0],
+            explore_remaining=self._pending[1],
+            plan_failed_at=failed[1] if failed is not None else None,
+            plan_failed_model=failed[0] if failed is not None else None,
+            failed_transitions=tuple(self._failed),
+            setbacks=self._setbacks,
+            exploring=self._exploring,
+        )
+
+
+def _check_rule_actions(rules: tuple[Rule, ...], actions: tuple[str, ...]) -> None:
+    offered = set(actions)
+    for rule in rules:
+        if rule.action not in offered:
+            raise ModelError(
+                f"rule {rule.id}: action {rule.action} is not offered by the environment ({', '.join(actions)})"
+            )
+
+
+def _next_number(rules: tuple[Rule, ...]) -> int:
+    numbers = [int(rule.id) for rule in rules if rule.id.isdigit()]
+    return max(numbers, default=0) + 1

@@ -1,0 +1,239 @@
+"""One learning cycle of Algorithm 1 (lines 14 and 18-31) on a rule store.
+
+Given the rules selected before an action (:meth:`Learner.select`) and what was
+observed before and after it, :meth:`Learner.learn` validates each selected
+rule in learning order; a rule whose predictions held records the instance as
+its last success, a surprised rule is split when it was never split and
+refined with its complement otherwise, and each split or refinement is followed
+by abstraction. When no rule was selected — or a selected rule was flagged for
+exploration (section VII.I) — a new rule is created, unless it duplicates a
+stored one (the same clauses in negation normal form, then the prover's
+equivalence), or is the ancestor of a stored rule
+(:meth:`~.memory.RuleMemory.descendant_of`). The cycle knows nothing of
+environments or plans.
+
+With ``verify=True`` the prover checks every split, refinement and abstraction
+against the identities of eqs. 5-10 and raises
+:class:`~sbl_engine.prover.theorems.IdentityViolation` on any violation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from sbl_rules import Clause, Observation, Rule
+from sbl_rules.ops import Op
+
+from .abstraction import abstract_pair
+from .creation import create
+from .events import (
+    Event,
+    NoChange,
+    PredictionSucceeded,
+    RuleAbstracted,
+    RuleCreated,
+    RuleRefined,
+    RuleSplit,
+    Surprise,
+    SurpriseUnexplained,
+)
+from .memory import Equivalence, RuleMemory
+from .refinement import refine_on_surprise
+from .splitting import split_on_surprise
+from .surprise import EXACT, Significance
+from .validation import record_success, validate
+
+__all__ = ["CycleOutcome", "Learner"]
+
+
+@dataclass(frozen=True, slots=True)
+class CycleOutcome:
+    """What one cycle did: its events and whether any selected rule was surprised."""
+
+    events: tuple[Event, ...]
+    surprised: bool
+
+
+class Learner:
+    """Rule selection, validation and maintenance on a :class:`RuleMemory`.
+
+    Args:
+        memory: the rule store, changed in place.
+        priority: the surprise-analysis operator priority.
+        next_rule_id: the number of the next rule id (ids are ``"1"``, ``"2"``, ...).
+        verify: check every split, refinement and abstraction with the prover.
+        semantic_duplicates: also compare a new rule with the stored rules that name the
+            same features by the prover's equivalence (after the comparison of normalised
+            clauses, which is always made).
+        significance: the smallest differences surprise analysis notices.
+    """
+
+    def __init__(
+        self,
+        memory: RuleMemory,
+        priority: Sequence[Op],
+        *,
+        next_rule_id: int = 1,
+        verify: bool = False,
+        semantic_duplicates: bool = True,
+        significance: Significance = EXACT,
+    ) -> None:
+        self.memory = memory
+        self.priority = tuple(priority)
+        self.next_rule_id = next_rule_id
+        self.verify = verify
+        self.semantic_duplicates = semantic_duplicates
+        self.significance = significance
+        self.counts = {"predictions": 0, "surprises": 0, "created": 0, "splits": 0, "refinements": 0, "unexplained": 0}
+
+    def select(self, action: str, observation: Observation) -> list[Rule]:
+        """The prediction rules of ``action`` whose conditions hold on ``observation`` (line 14)."""
+        return self.memory.select(action, observation)
+
+    def learn(
+        self, step: int, before: Observation, action: str, after: Observation, selected: Sequence[Rule]
+    ) -> CycleOutcome:
+        """Lines 18-31 of Algorithm 1 for the instance (``before``, ``action``, ``after``)."""
+        events: list[Event] = []
+        surprised = False
+        for chosen in selected:
+            rule = self.memory.get(chosen.id)
+            if rule is None:
+                continue
+            self.counts["predictions"] += 1
+            if validate(rule, before, after, self.significance):
+                self.memory.replace(record_success(rule, before, after))
+                events.append(PredictionSucceeded(step, rule.id))
+                continue
+            surprised = True
+            self.counts["surprises"] += 1
+            events.append(Surprise(step, rule.id, before, after))
+            events.extend(self._maintain(step, rule, before, after))
+        if not selected or any(rule.explore for rule in selected):
+            events.extend(self._create(step, before, action, after))
+        return CycleOutcome(tuple(events), surprised)
+
+    def _new_id(self) -> str:
+        while str(self.next_rule_id) in self.memory:
+            self.next_rule_id += 1
+        rule_id = str(self.next_rule_id)
+        self.next_rule_id += 1
+        return rule_id
+
+    def _peek_id(self) -> str:
+        number = self.next_rule_id
+        while str(number) in self.memory:
+            number += 1
+        return str(number)
+
+    def _create(self, step: int, before: Observation, action: str, after: Observation) -> list[Event]:
+        rule = create(self._peek_id(), before, action, after, self.priority, self.significance)
+        if rule is None:
+            return [NoChange(step, action)]
+        if self.memory.descendant_of(rule) is not None or self._duplicate(rule, before, after):
+            return []
+        self._new_id()
+        self.memory.add(rule)
+        self.counts["created"] += 1
+        return [RuleCreated(step, rule)]
+
+    def _duplicate(self, rule: Rule, before: Observation, after: Observation) -> bool:
+        equivalent = _prover_equivalence(_sensors(before, after)) if self.semantic_duplicates else None
+        return self.memory.duplicate_of(rule, equivalent) is not None
+
+    def _maintain(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
+        if rule.complement is None:
+            return self._split(step, rule, before, after)
+        complement = self.memory.get(rule.complement)
+        if complement is None:
+            self.counts["unexplained"] += 1
+            return [SurpriseUnexplained(step, rule.id)]
+        return self._refine(step, rule, complement, before, after)
+
+    def _split(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
+        result = split_on_surprise(rule, before, after, self.priority, self._peek_id(), self.significance)
+        if result is None:
+            self.counts["unexplained"] += 1
+            return [SurpriseUnexplained(step, rule.id)]
+        if self.verify:
+            _verify_split(rule, result.first, result.second, before, after)
+        self._new_id()
+        self.memory.replace(result.first)
+        self.memory.add(result.second)
+        self.counts["splits"] += 1
+        events: list[Event] = [RuleSplit(step, result.first, result.second, result.reason, result.new_predictions)]
+        return events + self._abstract(step, result.first, result.second, before, after)
+
+    def _refine(
+        self, step: int, failed: Rule, complement: Rule, before: Observation, after: Observation
+    ) -> list[Event]:
+        result = refine_on_surprise(failed, complement, before, after, self.priority, self.significance)
+        if result is None:
+            self.counts["unexplained"] += 1
+            return [SurpriseUnexplained(step, failed.id)]
+        if self.verify:
+            _verify_refinement((failed, complement), (result.failed, result.complement), before, after)
+        self.memory.replace(result.failed)
+        self.memory.replace(result.complement)
+        self.counts["refinements"] += 1
+        events: list[Event] = [RuleRefined(step, result.failed, result.complement, result.reason)]
+        return events + self._abstract(step, result.failed, result.complement, before, after)
+
+    def _abstract(self, step: int, first: Rule, second: Rule, before: Observation, after: Observation) -> list[Event]:
+        existing = self.memory.abstraction_of((first.id, second.id))
+        rule_id = existing.id if existing is not None else self._peek_id()
+        inferred = abstract_pair(first, second, rule_id)
+        if inferred is None:
+            return []
+        if existing is not None and (existing.conditions, existing.predictions) == (
+            inferred.conditions,
+            inferred.predictions,
+        ):
+            return []
+        if self._duplicate(inferred, before, after):
+            return []
+        if self.verify:
+            _verify_abstraction((first, second), inferred, before, after)
+        if existing is not None:
+            self.memory.replace(inferred)
+        else:
+            self._new_id()
+            self.memory.add(inferred)
+        return [RuleAbstracted(step, inferred)]
+
+
+def _sensors(*observations: Observation) -> frozenset[str]:
+    return frozenset(name for obs in observations for name in obs.sensors)
+
+
+def _prover_equivalence(sensors: frozenset[str]) -> Equivalence:
+    """The prover's equivalence of two clauses, with ``sensors`` read as sensors; an
+    undecided query counts as "not equivalent", which keeps the rule."""
+    from sbl_engine.prover import ProverError, equivalent
+
+    def same(left: Clause, right: Clause) -> bool:
+        try:
+            return equivalent(left, right, sensors=sensors).holds
+        except ProverError:
+            return False
+
+    return same
+
+
+def _verify_split(original: Rule, first: Rule, second: Rule, before: Observation, after: Observation) -> None:
+    from sbl_engine.prover.theorems import split_identity
+
+    split_identity(original, first, second, sensors=_sensors(before, after)).raise_if_violated()
+
+
+def _verify_refinement(old: tuple[Rule, Rule], new: tuple[Rule, Rule], before: Observation, after: Observation) -> None:
+    from sbl_engine.prover.theorems import refinement_identity
+
+    refinement_identity(old, new, sensors=_sensors(before, after)).raise_if_violated()
+
+
+def _verify_abstraction(pair: tuple[Rule, Rule], rule: Rule, before: Observation, after: Observation) -> None:
+    from sbl_engine.prover.theorems import abstraction_identity
+
+    abstraction_identity(pair, rule, sensors=_sensors(before, after)).raise_if_violated()

@@ -1,0 +1,299 @@
+"""The planner (section VI.G): a sequence of rules from the current observation to a goal.
+
+"The planner must simply return a sequence of rules that are to be executed to
+reach a goal scene comprised of features, from the current state. This can be
+achieved as the predictions of one rule could satisfy the conditions of the
+next rule." The search is A* over *predicted observations*: from a node, each
+action leads to the observations the prediction rules whose conditions match it
+allow (:class:`~.prediction.Forecaster`: one per way they can come true
+together), and to one more for each matching abstract rule (its feature
+transition applied on top), since abstract rules exist for the planner. An action no rule matches leads nowhere: its outcome is
+unknown. A plan costs one per action; the estimate of the rest
+(:meth:`GoalScene.estimate <.goals.GoalScene.estimate>`) need not be a lower
+bound, so plans are short rather than shortest.
+
+A feature that appears in a forecast, or that the matching rules disagree
+about, has guessed attributes, so a node is a predicted observation with the
+names that are *uncertain*. A goal scene counts as reached when the observation, with its uncertain features given the scene's
+attributes, matches it: optimistic, because turning towards a wall tells where
+it is only once it is seen. Each uncertain feature counted on costs
+``uncertainty_cost``, so a plan that knows is preferred to one that hopes; the
+agent replans when it sees the outcome.
+
+The search is bounded by a node budget and a plan length, and deterministic:
+actions are tried in the environment's order, rules in learning order, and
+ties broken by insertion order. The caller may list transitions that failed
+before (:data:`Transition`) to be avoided: abstract rules are never validated, so an optimistic transition that did not happen
+would otherwise be planned again and again.
+
+>>> from sbl_rules import Condition, Observation, Prediction, Rule
+>>> seen = Observation({"RedWall": (3600, 160, 70)}), Observation({"RedWall": (4800, 160, 70)})
+>>> grow = Rule("1", Condition("RedWall", "%"), "FORWARD", Prediction("RedWall", ">"),
+...             before_past=seen[0], after_past=seen[1])
+>>> from sbl_engine.planning.goals import GoalCondition
+>>> plan = find_plan([grow], seen[0], GoalCondition(Condition("RedWall", ">", 7000)), ("FORWARD",))
+>>> plan.actions
+('FORWARD', 'FORWARD', 'FORWARD')
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Collection, Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+from sbl_engine.semantics import holds_on_pair
+from sbl_rules import Observation, Rule
+
+from .goals import Goal, GoalScene, SceneMatcher, ToleranceMatcher
+from .prediction import Forecaster, Instance, own_instance
+
+__all__ = [
+    "DEFAULT_SETTINGS",
+    "Plan",
+    "PlanStep",
+    "PlannerSettings",
+    "RuleIndex",
+    "SearchResult",
+    "Transition",
+    "find_plan",
+    "search",
+    "settled",
+]
+
+
+@dataclass(frozen=True, slots=True)
+class PlanStep:
+    """One step of a plan: the action, the rules that predict it, the observation expected after it.
+
+    ``uncertain`` names the features of ``expected`` whose attributes are only
+    a guess: they appeared in the forecast, with the attributes a rule's last
+    instance saw (:func:`~.prediction.forecast_appearing`).
+    """
+
+    action: str
+    rules: tuple[str, ...]
+    expected: Observation
+    uncertain: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class Plan:
+    """A sequence of steps that is expected to reach the goal."""
+
+    steps: tuple[PlanStep, ...]
+
+    @property
+    def actions(self) -> tuple[str, ...]:
+        """The actions of the plan, in order."""
+        return tuple(step.action for step in self.steps)
+
+    def __len__(self) -> int:
+        return len(self.steps)
+
+
+@dataclass(frozen=True, slots=True)
+class PlannerSettings:
+    """Bounds of the search.
+
+    Attributes:
+        budget: the most nodes expanded before giving up.
+        max_length: the longest plan considered.
+        abstract: use abstract rules (section VI.G) as well as prediction rules.
+        uncertainty_cost: what a plan pays for each uncertain feature it counts on to match a goal scene.
+    """
+
+    budget: int = 600
+    max_length: int = 30
+    abstract: bool = True
+    uncertainty_cost: float = 1.0
+
+
+DEFAULT_SETTINGS = PlannerSettings()
+"""The default bounds of the search."""
+
+
+@dataclass(frozen=True, slots=True)
+class SearchResult:
+    """The plan found (or ``None``) and how many nodes were expanded."""
+
+    plan: Plan | None
+    expanded: int
+
+
+class RuleIndex(Protocol):
+    """What the planner needs of a rule store (:class:`~sbl_engine.learner.memory.RuleMemory`)."""
+
+    def view(self, observation: Observation) -> Any: ...
+
+    def select(self, action: str, observation: Any, *, abstract: bool = False) -> list[Rule]: ...
+
+    def get(self, rule_id: str) -> Rule | None: ...
+
+
+def _index(rules: RuleIndex | Iterable[Rule]) -> RuleIndex:
+    if hasattr(rules, "select") and hasattr(rules, "view"):
+        return rules  # type: ignore[return-value]
+    from sbl_engine.learner.memory import RuleMemory
+
+    return RuleMemory(getattr(rules, "rules", rules))  # type: ignore[arg-type]
+
+
+class _Instances:
+    """The instance each rule's magnitudes come from; abstract rules borrow a source's."""
+
+    def __init__(self, index: RuleIndex) -> None:
+        self._index = index
+        self._cache: dict[str, Instance | None] = {}
+
+    def __call__(self, rule: Rule) -> Instance | None:
+        if rule.id not in self._cache:
+            self._cache[rule.id] = self._find(rule)
+        return self._cache[rule.id]
+
+    def _find(self, rule: Rule) -> Instance | None:
+        own = own_instance(rule)
+        if own is not None or not rule.abstract:
+            return own
+        for source_id in rule.sources:
+            source = self._index.get(source_id)
+            instance = own_instance(source) if source is not None else None
+            if instance is not None and holds_on_pair(rule.predictions, *instance):
+                return instance
+        return None
+
+
+def settled(observation: Observation, uncertain: Iterable[str], reference: Observation) -> Observation:
+    """``observation`` with each uncertain feature given its attributes in ``reference`` (when it has it)."""
+    replaced = {
+        name: reference.features[name]
+        for name in uncertain
+        if name in reference.features and name in observation.features
+    }
+    if not replaced:
+        return observation
+    return Observation({**observation.features, **replaced}, observation.sensors)
+
+
+_Key = tuple[Observation, frozenset[str]]
+
+Transition = tuple[Observation, tuple[str, ...]]
+"""An observation and the ids of the rules of a plan step taken from it."""
+
+
+def _successors(
+    index: RuleIndex,
+    key: _Key,
+    actions: Sequence[str],
+    forecaster: Forecaster,
+    abstract: bool,
+    avoid: Collection[Transition],
+) -> list[tuple[PlanStep, _Key]]:
+    node, uncertain = key
+    view = index.view(node)
+    steps: list[tuple[PlanStep, _Key]] = []
+    for action in actions:
+        concrete = index.select(action, view)
+        transitions = index.select(action, view, abstract=True) if abstract else []
+        seen: set[_Key] = {key}
+        for rules, expected, doubtful in forecaster.outcomes(node, concrete, transitions):
+            ids = tuple(rule.id for rule in rules)
+            reached = (expected, uncertain & (expected.features.keys() | expected.sensors.keys()) | doubtful)
+            if reached in seen or (node, ids) in avoid:
+                continue
+            seen.add(reached)
+            steps.append((PlanStep(action, ids, expected, tuple(sorted(reached[1]))), reached))
+    return steps
+
+
+class _Target:
+    """The goal as the search sees it: reached optimistically, at a price, when uncertain features count."""
+
+    def __init__(self, goal: Goal, matcher: SceneMatcher, cost: float) -> None:
+        self.goal, self.matcher, self.cost = goal, matcher, cost
+        self.scene = goal.scene if isinstance(goal, GoalScene) else None
+        self._judged: dict[_Key, tuple[bool, float]] = {}
+
+    def judge(self, key: _Key) -> tuple[bool, float]:
+        """Whether ``key`` reaches the goal, and its price (if it does) or its estimate (if not)."""
+        node, uncertain = key
+        counted = frozenset(uncertain & self.scene.features.keys()) if self.scene is not None else frozenset()
+        judged = self._judged.get((node, counted))
+        if judged is None:
+            seen = settled(node, counted, self.scene) if self.scene is not None and counted else node
+            if self.goal.reached(seen, self.matcher):
+                judged = (True, self.cost * len(counted))
+            else:
+                judged = (False, self.goal.estimate(seen))
+            self._judged[(node, counted)] = judged
+        return judged
+
+
+def search(
+    rules: RuleIndex | Iterable[Rule],
+    start: Observation,
+    goal: Goal,
+    actions: Sequence[str],
+    *,
+    matcher: SceneMatcher | None = None,
+    settings: PlannerSettings = DEFAULT_SETTINGS,
+    avoid: Collection[Transition] = (),
+) -> SearchResult:
+    """Search for a plan from ``start`` to ``goal`` with ``rules`` (a rule store, a model or rules).
+
+    ``avoid`` lists transitions known to fail: a step whose rules are those ids
+    is not taken from that observation.
+    """
+    index = _index(rules)
+    target = _Target(goal, matcher if matcher is not None else ToleranceMatcher(), settings.uncertainty_cost)
+    if goal.reached(start, target.matcher):
+        return SearchResult(Plan(()), 0)
+    forecaster = Forecaster(_Instances(index))
+    root: _Key = (start, frozenset())
+    best: dict[_Key, int] = {root: 0}
+    parent: dict[_Key, tuple[_Key, PlanStep]] = {}
+    frontier: list[tuple[float, int, int, _Key, bool]] = [(0.0, 0, 0, root, False)]
+    counter = 1
+    expanded = 0
+    while frontier and expanded < settings.budget:
+        _, cost, _, key, is_goal = heapq.heappop(frontier)
+        if cost > best[key]:
+            continue
+        if is_goal:
+            return SearchResult(_unwind(parent, key), expanded)
+        if cost >= settings.max_length:
+            continue
+        expanded += 1
+        for step, reached in _successors(index, key, actions, forecaster, settings.abstract, avoid):
+            if best.get(reached, settings.max_length + 1) <= cost + 1:
+                continue
+            best[reached] = cost + 1
+            parent[reached] = (key, step)
+            done, weight = target.judge(reached)
+            heapq.heappush(frontier, (cost + 1 + weight, cost + 1, counter, reached, done))
+            counter += 1
+    return SearchResult(None, expanded)
+
+
+def _unwind(parent: dict[_Key, tuple[_Key, PlanStep]], last: _Key) -> Plan:
+    steps: list[PlanStep] = []
+    node = last
+    while node in parent:
+        node, step = parent[node]
+        steps.append(step)
+    return Plan(tuple(reversed(steps)))
+
+
+def find_plan(
+    rules: RuleIndex | Iterable[Rule],
+    start: Observation,
+    goal: Goal,
+    actions: Sequence[str],
+    *,
+    matcher: SceneMatcher | None = None,
+    settings: PlannerSettings = DEFAULT_SETTINGS,
+    avoid: Collection[Transition] = (),
+) -> Plan | None:
+    """The plan :func:`search` finds, or ``None``."""
+    return search(rules, start, goal, actions, matcher=matcher, settings=settings, avoid=avoid).plan

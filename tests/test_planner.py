@@ -1,0 +1,306 @@
+"""The planner (section VI.G): forecasts, goals, the search, and goals reached in the symbolic world."""
+
+import pytest
+
+from sbl_engine.learner import Agent, GoalReached, PlanAbandoned, PlanFound
+from sbl_engine.planning import (
+    GoalCondition,
+    GoalScene,
+    PlannerSettings,
+    ToleranceMatcher,
+    alternatives,
+    as_goal,
+    find_plan,
+    forecast,
+    forecast_appearing,
+    search,
+    settled,
+)
+from sbl_engine.symbolic_world import SymbolicWorld
+from sbl_rules import And, Condition, ModelError, Not, Observation, Or, Prediction, Rule
+
+FAR = Observation({"RedWall": (3600, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
+NEARER = Observation({"RedWall": (4800, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
+NEAR = Observation({"RedWall": (6000, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 20})
+FULL = Observation({"RedWall": (7200, 160, 70)}, {"Range": 10})
+RED, FLOOR = Condition("RedWall", "%"), Condition("WhiteFloor", "%")
+
+
+def grow(rule_id="1", instance=(FAR, NEARER)):
+    return Rule(rule_id, RED, "F", Prediction("RedWall", ">"), before_past=instance[0], after_past=instance[1])
+
+
+def test_a_change_takes_the_magnitude_of_the_last_success():
+    assert forecast(NEARER, [grow()]).features == NEAR.features
+    shrink = Rule("2", RED, "B", Prediction("RedWall", "<"), before_past=NEARER, after_past=FAR)
+    assert forecast(NEARER, [shrink]) == FAR
+
+
+def test_without_an_instance_the_smallest_step_is_taken():
+    bare = Rule("1", RED, "F", Prediction("RedWall", ">"))
+    assert forecast(FAR, [bare]).feature("RedWall").size == 3601
+    stays = Rule("2", RED, "F", Prediction("RedWall", ">="))
+    assert forecast(FAR, [stays]) == FAR
+
+
+def test_a_valued_prediction_takes_the_value_seen_or_the_bound():
+    seen = Rule("1", RED, "F", Prediction("RedWall", ">", 4000), before_past=FAR, after_past=NEARER)
+    assert forecast(FAR, [seen]).feature("RedWall").size == 4800
+    bare = Rule("2", RED, "F", Prediction("RedWall", "<", 1000))
+    assert forecast(FAR, [bare]).feature("RedWall").size == 999
+
+
+def test_presence_predictions_add_and_remove_features():
+    vanish = Rule("1", RED, "F", Prediction("WhiteFloor", "~"))
+    assert forecast(NEAR, [vanish]).feature("WhiteFloor") is None
+    appear = Rule(
+        "2",
+        Condition("BlueWall", "~"),
+        "R",
+        Prediction("BlueWall", "%"),
+        before_past=FAR,
+        after_past=Observation({"BlueWall": (2400, 160, 70)}),
+    )
+    expected, uncertain = forecast_appearing(FAR, [appear])
+    assert expected.feature("BlueWall") == (2400, 160, 70)
+    assert uncertain == {"BlueWall"}
+
+
+def test_features_no_prediction_names_stay_as_they_are():
+    assert forecast(NEARER, [grow()]).feature("WhiteFloor") == NEARER.feature("WhiteFloor")
+    assert forecast(NEARER, [grow()]).sensor("Range") == 30
+
+
+def test_a_change_of_an_absent_feature_changes_nothing_and_is_uncertain():
+    odd = Rule("1", Condition("Range", "%"), "B", Prediction("BlueWall", "<"))
+    expected, uncertain = forecast_appearing(FAR, [odd])
+    assert expected == FAR and uncertain == frozenset()
+
+
+def test_rules_that_disagree_make_their_features_uncertain():
+    closer = Rule("1", Condition("Range", "%"), "F", Prediction("Range", "<"))
+    same = Rule("2", Condition("Range", "%"), "F", Prediction("Range", ">="))
+    _, uncertain = forecast_appearing(FAR, [closer, same])
+    assert uncertain == {"Range"}
+
+
+def test_a_split_rule_comes_true_by_p1_first():
+    split = Rule(
+        "1",
+        And(RED, FLOOR),
+        "F",
+        Or(Prediction("RedWall", ">"), Not(Prediction("WhiteFloor", "~"))),
+        complement="3",
+        before_past=FAR,
+        after_past=NEARER,
+    )
+    ways = alternatives(split, (FAR, NEARER))
+    assert ways == [[Prediction("RedWall", ">")], [Prediction("WhiteFloor", "%")]]
+    assert alternatives(split, None, limit=1) == [[Prediction("RedWall", ">")]]
+
+
+def test_the_way_that_held_last_time_comes_first():
+    either = Rule("1", RED, "R", Or(Prediction("BlueWall", "%"), Not(Prediction("GreenWall", "~"))))
+    instance = (FAR, Observation({"GreenWall": (1, 0, 0)}))
+    assert alternatives(either, instance)[0] == [Prediction("GreenWall", "%")]
+
+
+def test_a_plan_chains_rules_to_a_condition_goal():
+    plan = find_plan([grow()], FAR, GoalCondition(Condition("RedWall", ">", 5000)), ("F", "B"))
+    assert plan.actions == ("F", "F")
+    assert [step.expected.feature("RedWall").size for step in plan.steps] == [4800, 6000]
+    assert all(step.rules == ("1",) for step in plan.steps)
+
+
+def test_an_abstract_rule_supplies_a_transition_the_pairs_hide():
+    rule_1 = Rule(
+        "1",
+        And(RED, FLOOR),
+        "F",
+        Or(Prediction("RedWall", ">"), Not(Prediction("WhiteFloor", "~"))),
+        complement="3",
+        before_past=NEARER,
+        after_past=NEAR,
+    )
+    rule_3 = Rule(
+        "3",
+        And(RED, Not(FLOOR)),
+        "F",
+        And(Prediction("RedWall", "<="), Prediction("WhiteFloor", "~")),
+        complement="1",
+        before_past=FULL,
+        after_past=FULL,
+    )
+    rule_5 = Rule("5", RED, "F", Prediction("WhiteFloor", "~"), abstract=True, sources=("1", "3"))
+    goal = GoalScene(FULL)
+    assert find_plan([rule_1, rule_3], NEAR, goal, ("F",)) is None
+    plan = find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",))
+    assert plan.actions == ("F",) and plan.steps[0].rules == ("1", "5")
+    assert plan.steps[0].expected.features == FULL.features
+    assert find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=PlannerSettings(abstract=False)) is None
+
+
+def test_a_goal_already_reached_needs_no_step():
+    assert find_plan([grow()], FAR, GoalScene(FAR), ("F",)).steps == ()
+
+
+def test_an_unknown_outcome_leads_nowhere_and_the_budget_bounds_the_search():
+    result = search(
+        [grow()], FAR, GoalCondition(Condition("BlueWall", "%")), ("F",), settings=PlannerSettings(budget=25)
+    )
+    assert result.plan is None and result.expanded == 25
+    assert search([], FAR, GoalScene(NEAR), ("F",)).expanded == 1
+
+
+def test_transitions_that_failed_are_avoided():
+    goal = GoalCondition(Condition("RedWall", ">", 4000))
+    assert find_plan([grow()], FAR, goal, ("F",), avoid={(FAR, ("1",))}) is None
+    assert find_plan([grow()], FAR, goal, ("F",), avoid={(NEAR, ("1",))}) is not None
+
+
+def test_an_uncertain_feature_matches_a_scene_at_a_price():
+    blue = Observation({"BlueWall": (4800, 160, 70)})
+    appear = Rule(
+        "2",
+        Condition("BlueWall", "~"),
+        "R",
+        Prediction("BlueWall", "%"),
+        before_past=FAR,
+        after_past=Observation({"BlueWall": (1200, 160, 70)}),
+    )
+    vanish = Rule(
+        "3",
+        Condition("BlueWall", "~"),
+        "R",
+        Prediction("RedWall", "~"),
+        before_past=FAR,
+        after_past=Observation({"BlueWall": (1200, 160, 70)}),
+    )
+    gone = Rule("4", Condition("BlueWall", "~"), "R", Prediction("WhiteFloor", "~"))
+    plan = find_plan([appear, vanish, gone], FAR, GoalScene(blue), ("R",))
+    assert plan.actions == ("R",) and plan.steps[0].uncertain == ("BlueWall",)
+    assert settled(plan.steps[0].expected, plan.steps[0].uncertain, blue).features == blue.features
+
+
+def test_the_search_is_deterministic():
+    rules = [grow(), Rule("2", RED, "B", Prediction("RedWall", "<"), before_past=NEARER, after_past=FAR)]
+    goal = GoalCondition(Condition("RedWall", "<", 3000))
+    assert find_plan(rules, NEAR, goal, ("F", "B")) == find_plan(rules, NEAR, goal, ("F", "B"))
+
+
+def test_the_default_matcher_compares_features_within_tolerances():
+    matcher = ToleranceMatcher()
+    assert matcher(Observation({"RedWall": (3800, 165, 70)}, {"Range": 0}), Observation({"RedWall": (3600, 160, 70)}))
+    assert not matcher(Observation({"RedWall": (4000, 160, 70)}), Observation({"RedWall": (3600, 160, 70)}))
+    assert not matcher(FAR, Observation({"RedWall": (3600, 160, 70)}))
+    strict = ToleranceMatcher(sensor=0)
+    assert not strict(Observation({}, {"Range": 10}), Observation({}, {"Range": 20}))
+
+
+def test_goals_from_observations_and_clauses():
+    assert as_goal(FAR) == GoalScene(FAR)
+    assert as_goal(RED) == GoalCondition(RED)
+    assert as_goal(None) is None
+    with pytest.raises(ModelError, match="condition clause"):
+        as_goal(Prediction("RedWall", ">"))
+    with pytest.raises(ModelError, match="a goal is"):
+        as_goal("RedWall")
+    assert GoalCondition(And(RED, Condition("BlueWall", "%"))).estimate(FAR) == 1
+    assert GoalCondition(Or(Condition("BlueWall", "%"), RED)).estimate(FAR) == 0
+    assert GoalScene(FAR).estimate(FAR) == 0 < GoalScene(FAR).estimate(NEAR) < GoalScene(FAR).estimate(FULL)
+
+
+GOALS = [(2, 2, 2), (0, 4, 4), (1, 0, 0), (1, 3, 4), (3, 1, 6)]
+STARTS = [(2, 3, 0), (0, 0, 2), (4, 5, 4)]
+
+
+@pytest.fixture(scope="module", params=[0, 1])
+def learned(request):
+    world = SymbolicWorld(pose=(2, 3, 0))
+    agent = Agent(world, seed=request.param)
+    agent.run(400)
+    return world, agent
+
+
+def test_the_agent_reaches_every_goal_from_several_start_states(learned):
+    world, agent = learned
+    by_plan = reached = 0
+    for start in STARTS:
+        for goal in GOALS:
+            world.pose = start
+            agent.observe()
+            agent.set_goal(world.scene_at(goal))
+            if agent.goal is None:
+                reached += 1
+                continue
+            events = [e for _ in range(150) if agent.goal is not None for e in agent.step()]
+            final = [e for e in events if isinstance(e, GoalReached)]
+            assert final, f"goal {goal} from {start} not reached"
+            assert ToleranceMatcher()(world.observe(), world.scene_at(goal))
+            reached += 1
+            by_plan += final[0].by_plan
+    assert reached == len(STARTS) * len(GOALS)
+    assert by_plan >= 0.6 * reached
+
+
+def test_a_goal_changed_mid_run_is_reached(learned):
+    world, agent = learned
+    world.pose = (2, 3, 0)
+    agent.observe()
+    agent.set_goal(world.scene_at((0, 4, 4)))
+    first = agent.step() + agent.step()
+    assert any(isinstance(e, PlanFound) for e in first)
+    new_goal = world.scene_at((1, 0, 0))
+    agent.set_goal(new_goal)
+    assert agent.plan is None
+    events = [e for _ in range(150) if agent.goal is not None for e in agent.step()]
+    (reached,) = [e for e in events if isinstance(e, GoalReached)]
+    assert reached.goal == GoalScene(new_goal)
+    assert ToleranceMatcher()(world.observe(), new_goal)
+
+
+def test_a_goal_clause_is_reached(learned):
+    world, agent = learned
+    world.pose = (2, 3, 0)
+    agent.observe()
+    agent.set_goal(And(Condition("BlueWall", ">", 5000), Condition("WhiteFloor", "%")))
+    agent.run(150, until_goal=True)
+    assert agent.goal is None
+    assert world.observe().feature("BlueWall").size == 6000
+
+
+def test_a_goal_given_before_learning_is_reached_in_the_end():
+    world = SymbolicWorld(pose=(2, 3, 0))
+    agent = Agent(world, seed=5, goal=world.scene_at((3, 2, 2)))
+    agent.run(1500, until_goal=True)
+    assert agent.goal is None and agent.counters.goals_reached == 1
+
+
+def test_a_custom_matcher_decides_when_a_scene_is_seen():
+    world = SymbolicWorld(pose=(2, 4, 0))
+    calls = []
+
+    def exact(observation, scene):
+        calls.append(observation)
+        return observation == scene
+
+    agent = Agent(world, seed=1, matcher=exact, goal=world.scene_at((2, 2, 0)))
+    agent.run(400, until_goal=True)
+    assert agent.goal is None and calls
+    assert world.observe() == world.scene_at((2, 2, 0))
+
+
+def test_plans_are_dropped_when_the_goal_changes(learned):
+    world, agent = learned
+    world.pose = (2, 3, 0)
+    agent.observe()
+    agent.set_goal(world.scene_at((4, 2, 6)))
+    events = list(agent.step())
+    if agent.plan is not None:
+        dropped = []
+        agent.subscribe(dropped.append)
+        agent.set_goal(None)
+        assert [e.reason for e in dropped if isinstance(e, PlanAbandoned)] == ["goal"]
+    assert any(isinstance(e, (PlanFound, GoalReached)) for e in events) or agent.goal is not None
+    agent.set_goal(None)
+    assert agent.goal is None and agent.plan is None
