@@ -131,4 +131,3 @@ class Observation:
     def __repr__(self) -> str:
         feats = {n: tuple(s) for n, s in self._features.items()}
         return f"Observation({feats!r}, {self._sensors!r})"
-

@@ -7,15 +7,16 @@ next rule." The search is A* over *predicted observations*: from a node, each
 action leads to the observations the prediction rules whose conditions match it
 allow (:class:`~.prediction.Forecaster`: one per way they can come true
 together), and to one more for each matching abstract rule (its feature
-transition applied on top), since abstract rules exist for the planner. An action no rule matches leads nowhere: its outcome is
-unknown. A plan costs one per action; the estimate of the rest
+transition applied on top), since abstract rules exist for the planner.
+An action no rule matches leads nowhere: its outcome is unknown. A plan costs one per action; the estimate of the rest
 (:meth:`GoalScene.estimate <.goals.GoalScene.estimate>`) need not be a lower
 bound, so plans are short rather than shortest.
 
 A feature that appears in a forecast, or that the matching rules disagree
 about, has guessed attributes, so a node is a predicted observation with the
-names that are *uncertain*. A goal scene counts as reached when the observation, with its uncertain features given the scene's
-attributes, matches it: optimistic, because turning towards a wall tells where
+names that are *uncertain*. A goal scene counts as reached when the
+observation, with its uncertain features given the scene's attributes,
+matches it: optimistic, because turning towards a wall tells where
 it is only once it is seen. Each uncertain feature counted on costs
 ``uncertainty_cost``, so a plan that knows is preferred to one that hopes; the
 agent replans when it sees the outcome.
@@ -23,8 +24,9 @@ agent replans when it sees the outcome.
 The search is bounded by a node budget and a plan length, and deterministic:
 actions are tried in the environment's order, rules in learning order, and
 ties broken by insertion order. The caller may list transitions that failed
-before (:data:`Transition`) to be avoided: abstract rules are never validated, so an optimistic transition that did not happen
-would otherwise be planned again and again.
+before (:data:`Transition`) to be avoided: abstract rules are never
+validated, so an optimistic transition that did not happen would otherwise
+be planned again and again.
 
 >>> from sbl_rules import Condition, Observation, Prediction, Rule
 >>> seen = Observation({"RedWall": (3600, 160, 70)}), Observation({"RedWall": (4800, 160, 70)})

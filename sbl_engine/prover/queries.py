@@ -168,4 +168,3 @@ def disjoint(left: Clause, right: Clause, *, sensors: Iterable[str] = ()) -> Res
 def partitions(parent: Clause, parts: Sequence[Clause], *, sensors: Iterable[str] = ()) -> Result:
     """Whether ``parts`` are pairwise disjoint and their union is equivalent to ``parent``."""
     return prove(partition(parent, tuple(parts)), "partitions", (parent, *parts), sensors)
-
