@@ -35,7 +35,7 @@ from dataclasses import replace
 
 from sbl_rules import And, Clause, ModelError, Not, Observation, Or, Rule
 from sbl_rules.ops import Op
-from sbl_rules.pairs import intersection, prediction_difference
+from sbl_rules.pairs import abstract, intersection, prediction_difference
 from sbl_rules.walkers import conjuncts, negate, nnf
 
 __all__ = [
@@ -182,24 +182,3 @@ def refine(failed: Rule, complement: Rule, reason: Clause, instance: Instance | 
     if instance is not None:
         updates["before_past"], updates["after_past"] = instance
     return specialised, replace(complement, **updates)  # type: ignore[arg-type]
-
-
-def abstract(first: Rule, second: Rule, rule_id: str) -> Rule | None:
-    """Rule abstraction (section VI.G): the pair's shared conditions and ``P2``.
-
-    From Rules 1 and 3 of the paper it infers Rule 5,
-    ``(RedWall, %, 0) → FORWARD → (WhiteFloor, ~)``. Either rule of the pair may
-    be given first. ``None`` when the pair holds no feature transition.
-    """
-    for a, b in ((first, second), (second, first)):
-        difference = prediction_difference(a, b)
-        if difference is not None:
-            return Rule(
-                rule_id,
-                intersection(a, b),
-                a.action,
-                difference,
-                abstract=True,
-                sources=(a.id, b.id),
-            )
-    return None

@@ -1,7 +1,8 @@
 """sbl_rules: the language of Surprise-Based Learning world models.
 
 Conditions, predictions and clauses (:mod:`sbl_rules.ast`), rules and world
-models (:mod:`sbl_rules.model`), observations (:mod:`sbl_rules.observation`),
+models (:mod:`sbl_rules.model`), the saved state of a learner
+(:mod:`sbl_rules.learning`), observations (:mod:`sbl_rules.observation`),
 operators (:mod:`sbl_rules.ops`), the paper's notation
 (:mod:`sbl_rules.notation`), files (:mod:`sbl_rules.io`), transformations
 (:mod:`sbl_rules.walkers`) and hypothesis strategies
@@ -22,6 +23,7 @@ from .errors import (
     SblError,
 )
 from .io import dumps_json, dumps_yaml, load_model, loads_json, loads_yaml, save_model
+from .learning import LearnerState, PlanStep
 from .model import DEFAULT_PRIORITY, FORMAT_VERSION, ModelIssue, Provenance, Rule, WorldModel, model_issues
 from .notation import (
     dumps_sbl,
@@ -53,6 +55,7 @@ __all__ = [
     "Condition",
     "Constant",
     "FeatureState",
+    "LearnerState",
     "LocatedError",
     "ModelError",
     "ModelFileError",
@@ -62,6 +65,7 @@ __all__ = [
     "Observation",
     "Op",
     "Or",
+    "PlanStep",
     "Prediction",
     "Problem",
     "Provenance",

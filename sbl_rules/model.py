@@ -21,13 +21,16 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 from ._version import __version__
 from .ast import Clause, check_name
 from .errors import ModelError
 from .observation import Observation
 from .ops import Op
+
+if TYPE_CHECKING:
+    from .learning import LearnerState
 
 __all__ = [
     "DEFAULT_PRIORITY",
@@ -37,6 +40,7 @@ __all__ = [
     "Rule",
     "WorldModel",
     "check_rule_id",
+    "learner_issues",
     "model_issues",
 ]
 
@@ -152,6 +156,8 @@ class WorldModel:
         rules: the rules, in the order they were learned or written.
         provenance: world, seed and sbl version that produced the model.
         format_version: the file format version; only :data:`FORMAT_VERSION`.
+        learner: the saved state of the learner that made the model, to
+            resume it exactly; ``None`` for an authored model.
 
     Raises:
         ModelError: listing every violated invariant (see :func:`model_issues`).
@@ -162,6 +168,7 @@ class WorldModel:
     rules: tuple[Rule, ...] = ()
     provenance: Provenance = Provenance()
     format_version: int = FORMAT_VERSION
+    learner: LearnerState | None = None
 
     def __post_init__(self) -> None:
         for name in ("actions", "priority", "rules"):
@@ -202,7 +209,8 @@ def model_issues(model: WorldModel) -> list[ModelIssue]:
     Checked: a supported format version; unique, valid action names;
     no operator twice in the priority; unique rule ids; each rule's action
     among the model's actions (when any are declared); complement ids that
-    exist and point back (a pair is two-sided); abstract sources that exist.
+    exist and point back (a pair is two-sided); abstract sources that exist;
+    and, lightly, the learner state (:func:`learner_issues`).
     """
     issues: list[ModelIssue] = []
     if model.format_version != FORMAT_VERSION:
@@ -260,4 +268,44 @@ def model_issues(model: WorldModel) -> list[ModelIssue]:
         for source in rule.sources:
             if source not in by_id:
                 issues.append(ModelIssue(index, "sources", f"rule {rule.id}: source {source} does not exist"))
+    issues.extend(learner_issues(model, set(by_id)))
+    return issues
+
+
+def learner_issues(model: WorldModel, rule_ids: set[str]) -> list[ModelIssue]:
+    """The learner state's disagreements with the model it comes with.
+
+    Checked, in file order: a positive next rule id; plan steps use the
+    model's actions (when any are declared) and rules that exist; so does the
+    repeated exploratory action; the rules of each failed transition exist.
+    A ``field`` is the dotted path below the model, e.g.
+    ``learner.plan.0.rules.1``.
+    """
+    from .learning import LearnerState
+
+    state = getattr(model, "learner", None)
+    if state is None:
+        return []
+    if not isinstance(state, LearnerState):
+        return [ModelIssue(None, "learner", "learner is not a LearnerState")]
+    issues = []
+    if state.next_rule_id < 1:
+        issues.append(ModelIssue(None, "learner.next_rule_id", "learner: next_rule_id must be at least 1"))
+    actions = set(model.actions)
+    for index, step in enumerate(state.plan):
+        if actions and step.action not in actions:
+            message = f"learner: plan step {index}: action {step.action} is not among the model's actions"
+            issues.append(ModelIssue(None, f"learner.plan.{index}.action", message))
+        for place, rule_id in enumerate(step.rules):
+            if rule_id not in rule_ids:
+                message = f"learner: plan step {index}: rule {rule_id} does not exist"
+                issues.append(ModelIssue(None, f"learner.plan.{index}.rules.{place}", message))
+    if actions and state.explore_action is not None and state.explore_action not in actions:
+        message = f"learner: explore_action {state.explore_action} is not among the model's actions"
+        issues.append(ModelIssue(None, "learner.explore_action", message))
+    for index, (_before, ids) in enumerate(state.failed_transitions):
+        for place, rule_id in enumerate(ids):
+            if rule_id not in rule_ids:
+                message = f"learner: failed transition {index}: rule {rule_id} does not exist"
+                issues.append(ModelIssue(None, f"learner.failed_transitions.{index}.rules.{place}", message))
     return issues

@@ -1,4 +1,4 @@
-"""The two syntactic readings of a complementary pair that abstraction needs.
+"""Rule abstraction and the two syntactic readings of a complementary pair it needs.
 
 Rule abstraction (section VI.G) takes "the logical intersection of the
 conditions and the logical difference of the predictions" of a pair. Both are
@@ -13,7 +13,7 @@ from .ast import And, Clause, Not
 from .model import Rule
 from .walkers import conjuncts, disjuncts
 
-__all__ = ["intersection", "prediction_difference"]
+__all__ = ["abstract", "intersection", "prediction_difference"]
 
 
 def intersection(first: Rule, second: Rule) -> Clause:
@@ -32,3 +32,24 @@ def prediction_difference(first: Rule, second: Rule) -> Clause | None:
     predicted = set(conjuncts(second.predictions))
     parts = [d.arg for d in disjuncts(first.predictions) if isinstance(d, Not) and set(conjuncts(d.arg)) <= predicted]
     return And(*parts) if parts else None
+
+
+def abstract(first: Rule, second: Rule, rule_id: str) -> Rule | None:
+    """Rule abstraction (section VI.G): the pair's shared conditions and ``P2``.
+
+    From Rules 1 and 3 of the paper it infers Rule 5,
+    ``(RedWall, %, 0) → FORWARD → (WhiteFloor, ~)``. Either rule of the pair may
+    be given first. ``None`` when the pair holds no feature transition.
+    """
+    for a, b in ((first, second), (second, first)):
+        difference = prediction_difference(a, b)
+        if difference is not None:
+            return Rule(
+                rule_id,
+                intersection(a, b),
+                a.action,
+                difference,
+                abstract=True,
+                sources=(a.id, b.id),
+            )
+    return None

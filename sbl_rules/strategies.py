@@ -20,10 +20,11 @@ from collections.abc import Sequence
 from hypothesis import strategies as st
 
 from .ast import And, Clause, Condition, Not, Or, Prediction, Value
+from .learning import COUNTED, RNG_LIMITS, LearnerState, PlanStep
 from .model import FORMAT_VERSION, Provenance, Rule, WorldModel
 from .observation import FeatureState, Observation
 from .ops import Op
-from .pairs import intersection, prediction_difference
+from .pairs import abstract
 
 __all__ = [
     "ACTIONS",
@@ -37,8 +38,10 @@ __all__ = [
     "conditions",
     "feature_names",
     "feature_states",
+    "learner_states",
     "observations",
     "operators",
+    "plan_steps",
     "prediction_clauses",
     "predictions",
     "rule_ids",
@@ -171,18 +174,7 @@ def abstract_rule(pair: tuple[Rule, Rule], rule_id: str = "A1") -> Rule | None:
     Its conditions are the pair's intersection and its predictions their
     difference, read as :mod:`sbl_rules.pairs` reads them.
     """
-    for first, second in (pair, pair[::-1]):
-        difference = prediction_difference(first, second)
-        if difference is not None:
-            return Rule(
-                rule_id,
-                intersection(first, second),
-                first.action,
-                difference,
-                abstract=True,
-                sources=(first.id, second.id),
-            )
-    return None
+    return abstract(*pair, rule_id)
 
 
 def abstract_rules(pair: tuple[Rule, Rule], rule_id: str = "A1") -> st.SearchStrategy[Rule]:
@@ -192,8 +184,47 @@ def abstract_rules(pair: tuple[Rule, Rule], rule_id: str = "A1") -> st.SearchStr
 
 
 @st.composite
+def plan_steps(draw: st.DrawFn, rule_ids: Sequence[str] = ("1",), action_pool: Sequence[str] = ACTIONS) -> PlanStep:
+    """A plan step: an action, some of ``rule_ids``, an expected observation and some of its features uncertain."""
+    expected = draw(observations())
+    chosen = draw(st.lists(st.sampled_from(tuple(rule_ids)), max_size=3, unique=True)) if rule_ids else []
+    uncertain = draw(st.lists(st.sampled_from(tuple(expected.features)), unique=True)) if expected.features else []
+    return PlanStep(draw(actions(action_pool)), tuple(chosen), expected, tuple(sorted(uncertain)))
+
+
+@st.composite
+def learner_states(draw: st.DrawFn, rule_ids: Sequence[str] = (), action_pool: Sequence[str] = ACTIONS) -> LearnerState:
+    """A valid learner state whose plan and failed transitions name only ``rule_ids``.
+
+    The generator's fields range over all their values (128-bit integers
+    included); the goal is absent, a scene or a condition.
+    """
+    ids = st.lists(st.sampled_from(tuple(rule_ids)), max_size=3).map(tuple) if rule_ids else st.just(())
+    goal = draw(st.sampled_from(("none", "scene", "condition")))
+    failed = draw(st.one_of(st.none(), observations()))
+    counts = st.integers(0, 10**6)
+    return LearnerState(
+        seed=draw(st.integers(0, 2**64)),
+        **{name: draw(st.integers(0, limit - 1)) for name, limit in RNG_LIMITS.items()},
+        next_rule_id=draw(st.integers(1, 10**4)),
+        **{name: draw(counts) for name in COUNTED},
+        observation=draw(st.one_of(st.none(), observations())),
+        goal_scene=draw(observations()) if goal == "scene" else None,
+        goal_condition=draw(condition_clauses(max_leaves=3)) if goal == "condition" else None,
+        plan=tuple(draw(st.lists(plan_steps(rule_ids, action_pool), max_size=2))),
+        explore_action=draw(st.one_of(st.none(), actions(action_pool))),
+        explore_remaining=draw(st.integers(0, 5)),
+        plan_failed_at=failed,
+        plan_failed_model=draw(st.integers(0, 2**63 - 1)) if failed is not None else None,
+        failed_transitions=tuple(draw(st.lists(st.tuples(observations(), ids), max_size=2))),
+        setbacks=draw(st.integers(0, 5)),
+        exploring=draw(st.integers(0, 5)),
+    )
+
+
+@st.composite
 def world_models(draw: st.DrawFn, max_rules: int = 6) -> WorldModel:
-    """A valid world model with plain rules, complementary pairs and abstract rules."""
+    """A valid world model with plain rules, complementary pairs and abstract rules, sometimes a learner state."""
     rule_list: list[Rule] = []
     for index in range(draw(st.integers(0, max_rules))):
         choice = draw(st.integers(0, 2))
@@ -214,6 +245,12 @@ def world_models(draw: st.DrawFn, max_rules: int = 6) -> WorldModel:
             st.just("0.1.0"),
         )
     )
+    learner = draw(st.one_of(st.none(), learner_states(tuple(rule.id for rule in rule_list))))
     return WorldModel(
-        actions=ACTIONS, priority=priority, rules=tuple(rule_list), provenance=provenance, format_version=FORMAT_VERSION
+        actions=ACTIONS,
+        priority=priority,
+        rules=tuple(rule_list),
+        provenance=provenance,
+        format_version=FORMAT_VERSION,
+        learner=learner,
     )

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import catalogue
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sbl_rules import MAX_DEPTH, And, Condition, ModelFileError, Not, Or, Prediction, Rule, WorldModel, strategies
 from sbl_rules.io import MAX_JSON_NESTING, dumps, dumps_json, dumps_yaml, load_located, loads, loads_json, loads_yaml
@@ -101,7 +103,7 @@ def test_refused_json_gives_located_lines(text, expected):
 
 def test_line_endings_count_as_json_lines():
     assert problems('{"sbl": "world-model",\r\n "version": 1,\r\n "x": 1}') == [
-        "m.json:3:2: unknown field 'x' (expected one of: sbl, version, actions, priority, provenance, rules)"
+        "m.json:3:2: unknown field 'x' (expected one of: sbl, version, actions, priority, provenance, rules, learner)"
     ]
 
 
@@ -184,3 +186,23 @@ def test_every_catalogue_model_converts_without_loss(name, source, target):
     converted = dumps(loads(dumps(model, source), source), target)
     assert loads(converted, target) == model
     assert converted == dumps(model, target)
+
+
+@settings(max_examples=30, deadline=None)
+@given(strategies.world_models(max_rules=3), st.data())
+def test_a_learner_state_converts_between_the_three_forms_without_loss(model, data):
+    state = data.draw(strategies.learner_states(tuple(rule.id for rule in model.rules)))
+    model = dataclasses.replace(model, learner=state)
+    json_text = dumps_json(model)
+    assert json.loads(json_text)["learner"]["rng_state"] == state.rng_state
+    for form in ("yaml", "json", "sbl"):
+        assert loads(dumps(model, form), form) == model
+        assert dumps_json(loads(dumps(model, form), form)) == json_text
+
+
+def test_a_string_where_the_learner_wants_an_integer_is_located():
+    text = HEADER + ', "learner": {"seed": 1, "rng_state": "5", "rng_inc": 3.0}}'
+    assert problems(text) == [
+        "m.json:1:98: learner.rng_state: expected an integer, not string '5'",
+        "m.json:1:114: learner.rng_inc: expected an integer, not number 3.0",
+    ]

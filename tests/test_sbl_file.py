@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from pathlib import Path
 
 import catalogue
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sbl_rules import (
     DEFAULT_PRIORITY,
@@ -174,3 +176,25 @@ def test_a_deep_rule_line_is_refused_with_its_file_line():
 def test_loads_takes_text_only():
     with pytest.raises(TypeError):
         loads_sbl(b"Rule 1: (A, %, 0) -> GO -> (A, >)")  # type: ignore[arg-type]
+
+
+@settings(max_examples=40, deadline=None)
+@given(strategies.world_models(max_rules=3), st.data())
+def test_a_learner_state_round_trips_on_one_learner_line(model, data):
+    state = data.draw(strategies.learner_states(tuple(rule.id for rule in model.rules)))
+    model = dataclasses.replace(model, learner=state)
+    text = dumps_sbl(model)
+    assert text.endswith("}\n") and text.splitlines()[-1].startswith('@learner {"seed": ')
+    assert text.splitlines()[-2] == ""
+    assert loads_sbl(text) == model and dumps_sbl(loads_sbl(text)) == text
+
+
+def test_learner_line_problems_are_located_inside_its_json():
+    text = '@actions GO\nRule 1: (A, %, 0) → GO → (A, >)\n@learner {"seed": 1, "rng_state": -1, "rng_inc": 1, "x": 2}\n'
+    found = problems_of(text, source="m.sbl")
+    assert [(p.line, p.column, p.message) for p in found] == [
+        (3, 35, "rng_state: must be at least 0 and below 340282366920938463463374607431768211456, not -1"),
+        (3, 53, "unknown field 'x' (expected one of: " + found[1].message.split("(expected one of: ")[1]),
+    ]
+    assert problems_of('@learner {"seed": 1,\n', source="m.sbl")[0].line == 1
+    assert "one line of JSON" in problems_of("@learner\n")[0].message

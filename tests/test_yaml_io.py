@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import catalogue
 import pytest
 import yaml
 from hypothesis import given, settings
+from hypothesis import strategies as st
 from pydantic import BaseModel, ConfigDict
 
 from sbl_rules import (
@@ -533,3 +535,61 @@ def test_a_validator_can_locate_problems_below_its_field():
     with pytest.raises(ModelFileError) as caught:
         validate_located(Grid, data, locator)
     assert [str(p) for p in caught.value.problems] == ["g.yaml:3:6: cells[1][0]: row 1 is not 2 long"]
+
+
+# The learner section
+
+
+@st.composite
+def models_with_learners(draw):
+    model = draw(strategies.world_models(max_rules=3))
+    state = draw(strategies.learner_states(tuple(rule.id for rule in model.rules)))
+    return dataclasses.replace(model, learner=state)
+
+
+@settings(max_examples=40, deadline=None)
+@given(models_with_learners())
+def test_a_learner_state_round_trips_exactly_through_yaml(model):
+    text = dumps_yaml(model)
+    loaded = loads_yaml(text)
+    assert loaded == model and loaded.learner == model.learner
+    assert loaded.learner.rng_state == model.learner.rng_state and loaded.learner.rng_inc == model.learner.rng_inc
+    assert dumps_yaml(loaded) == text
+    assert text.index("\nlearner:\n") > text.index("\nrules:")
+
+
+def test_a_model_without_a_learner_writes_no_learner_section():
+    assert "learner" not in dumps_yaml(WorldModel(actions=("FORWARD",)))
+
+
+LEARNER = "learner:\n  seed: 7\n  rng_state: 340282366920938463463374607431768211455\n  rng_inc: 3\n"
+
+
+@pytest.mark.parametrize(
+    ("extra", "expected"),
+    [
+        ("  actions: true\n", "m.yaml:13:12: learner.actions: expected an integer, not boolean true"),
+        ("  surprises: -1\n", "m.yaml:13:14: learner.surprises: must not be negative, not -1"),
+        ("  rng_uinteger: 4294967296\n", "m.yaml:13:17: learner.rng_uinteger: must be at least 0 and below 4294967296"),
+        (
+            "  plan_failed_model: 5\n",
+            "m.yaml:13:22: learner.plan_failed_model: plan_failed_at and plan_failed_model go",
+        ),
+        (
+            "  goal_scene: {}\n  goal_condition: (RedWall, %, 0)\n",
+            "m.yaml:14:19: learner.goal_condition: a goal is a scene or a condition, not both",
+        ),
+        ("  goal_condition: (RedWall, >)\n", "m.yaml:13:30: learner.goal_condition: a condition needs a value"),
+        (
+            "  plan:\n    - {action: FORWARD, rules: ['2'], expected: {}}\n",
+            "m.yaml:14:33: learner: plan step 0: rule 2 does not exist",
+        ),
+        (
+            "  failed_transitions:\n    - {before: {features: {RedWall: {size: -1, x: 0, y: 0}}}, rules: ['1']}\n",
+            "m.yaml:14:44: learner.failed_transitions[0].before.features.RedWall.size: a size is not negative",
+        ),
+    ],
+)
+def test_a_bad_learner_section_is_refused_with_located_problems(extra, expected):
+    found = problems(HEADER + rule_yaml() + LEARNER + extra)
+    assert found[0].startswith(expected), found

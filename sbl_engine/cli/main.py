@@ -17,7 +17,7 @@ from sbl_rules import SblError, __version__
 
 __all__ = ["COMMANDS", "build_parser", "main"]
 
-COMMANDS: tuple[str, ...] = ("check", "convert", "fmt", "prove", "world")
+COMMANDS: tuple[str, ...] = ("check", "convert", "export", "fmt", "learn", "prove", "world")
 """Sub-command modules of :mod:`sbl_engine.cli`, in the order ``--help`` lists them."""
 
 

@@ -40,7 +40,7 @@ from ..planning.goals import Goal, GoalCondition, GoalScene, SceneMatcher, Toler
 from ..planning.planner import DEFAULT_SETTINGS, Plan, PlannerSettings, PlanStep, Transition, search, settled
 from .acting import EXPLORATION, ActionContext, Operator, Pending, consult, explore
 from .cycle import Learner
-from .events import ActionChosen, Event, GoalReached, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Source
+from .events import ActionChosen, Event, GoalReached, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Source, Surprise
 from .memory import RuleMemory
 from .state import COUNTED, Counters, LearnerState, generator, generator_fields
 from .surprise import EXACT, Significance
@@ -140,14 +140,32 @@ class Agent:
             self._restore(state)
 
     @classmethod
-    def resume(cls, model: WorldModel, state: LearnerState, environment: Environment, **settings: object) -> Agent:
+    def resume(
+        cls,
+        model: WorldModel,
+        state: LearnerState | None = None,
+        environment: Environment | None = None,
+        **settings: object,
+    ) -> Agent:
         """An agent that goes on exactly where the one that saved ``model`` and ``state`` stopped.
 
-        The environment must be restored to the pose it had; ``settings`` are
-        the keyword arguments of the constructor that are not saved
-        (exploration, operator, verify, matcher, planner, semantic_duplicates, patience, detour,
-        significance).
+        ``state`` defaults to the one the model carries (``model.learner``, as
+        :meth:`to_model` saves it): ``Agent.resume(load_model(path),
+        environment=world)``. The environment (required) must be restored to the
+        pose it had; ``settings`` are the keyword arguments of the constructor
+        that are not saved (exploration, operator, verify, matcher, planner,
+        semantic_duplicates, patience, detour, significance).
+
+        Raises:
+            ModelError: no state is given and the model carries none.
+            TypeError: no environment is given.
         """
+        if environment is None:
+            raise TypeError("Agent.resume needs the environment, restored to the pose it had")
+        if state is None:
+            state = model.learner
+        if state is None:
+            raise ModelError("the model carries no learner state to resume (it was not saved by a learner)")
         return cls(environment, model=model, state=state, **settings)  # type: ignore[arg-type]
 
     def _restore(self, state: LearnerState) -> None:
@@ -279,7 +297,7 @@ class Agent:
         self._publish(events, *outcome.events)
         self._observation = after
         if not self._check_goal(step, after, source == "plan", events) and plan_step is not None:
-            self._follow(step, plan_step, outcome.surprised, before, after, events)
+            self._follow(step, plan_step, _relied_on_surprised(plan_step, outcome.events), before, after, events)
         return tuple(events)
 
     def run(self, max_actions: int, *, until_goal: bool = False) -> Counters:
@@ -373,12 +391,16 @@ class Agent:
             self._setbacks, self._exploring = 0, self._detour
 
     def to_model(self) -> WorldModel:
-        """The world model learned so far: every rule with its last successful instance."""
+        """The world model learned so far: every rule with its last successful instance, and the learner's state.
+
+        Saved to any model file and given to :meth:`resume`, it continues exactly.
+        """
         return WorldModel(
             actions=self._actions,
             priority=self._learner.priority,
             rules=self._memory.rules(),
             provenance=self._provenance,
+            learner=self.state(),
         )
 
     def state(self) -> LearnerState:
@@ -403,6 +425,13 @@ class Agent:
             setbacks=self._setbacks,
             exploring=self._exploring,
         )
+
+
+
+def _relied_on_surprised(done: PlanStep, events: tuple[Event, ...]) -> bool:
+    """Whether a rule the plan step relied on was surprised; surprises of other rules leave the plan standing
+    (the outcome is still compared with the step's expected observation)."""
+    return any(isinstance(event, Surprise) and event.rule_id in done.rules for event in events)
 
 
 def _check_rule_actions(rules: tuple[Rule, ...], actions: tuple[str, ...]) -> None:

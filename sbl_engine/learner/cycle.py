@@ -111,7 +111,7 @@ class Learner:
             events.append(Surprise(step, rule.id, before, after))
             events.extend(self._maintain(step, rule, before, after))
         if not selected or any(rule.explore for rule in selected):
-            events.extend(self._create(step, before, action, after))
+            events.extend(self._create(step, before, action, after, _told(selected)))
         return CycleOutcome(tuple(events), surprised)
 
     def _new_id(self) -> str:
@@ -127,10 +127,14 @@ class Learner:
             number += 1
         return str(number)
 
-    def _create(self, step: int, before: Observation, action: str, after: Observation) -> list[Event]:
+    def _create(
+        self, step: int, before: Observation, action: str, after: Observation, told: frozenset[str] = frozenset()
+    ) -> list[Event]:
         rule = create(self._peek_id(), before, action, after, self.priority, self.significance)
         if rule is None:
             return [NoChange(step, action)]
+        if rule.predictions.features() & told:
+            return []
         if self.memory.descendant_of(rule) is not None or self._duplicate(rule, before, after):
             return []
         self._new_id()
@@ -201,6 +205,18 @@ class Learner:
             self._new_id()
             self.memory.add(inferred)
         return [RuleAbstracted(step, inferred)]
+
+
+def _told(selected: Sequence[Rule]) -> frozenset[str]:
+    """The features that selected rules not flagged for exploration make predictions about.
+
+    Creation forced by a flagged rule (section VII.I) explores changes nothing
+    selected foretells; a change of a feature that an unflagged selected rule
+    already predicts is that rule's business: its surprise was just split or
+    refined on this very instance, and a second rule created from it would
+    contradict the first on every later instance.
+    """
+    return frozenset(name for rule in selected if not rule.explore for name in rule.predictions.features())
 
 
 def _sensors(*observations: Observation) -> frozenset[str]:

@@ -47,6 +47,7 @@ from typing import Any, Protocol
 
 from sbl_engine.semantics import holds_on_pair
 from sbl_rules import Observation, Rule
+from sbl_rules.learning import PlanStep
 
 from .goals import Goal, GoalScene, SceneMatcher, ToleranceMatcher
 from .prediction import Forecaster, Instance, own_instance
@@ -63,21 +64,6 @@ __all__ = [
     "search",
     "settled",
 ]
-
-
-@dataclass(frozen=True, slots=True)
-class PlanStep:
-    """One step of a plan: the action, the rules that predict it, the observation expected after it.
-
-    ``uncertain`` names the features of ``expected`` whose attributes are only
-    a guess: they appeared in the forecast, with the attributes a rule's last
-    instance saw (:func:`~.prediction.forecast_appearing`).
-    """
-
-    action: str
-    rules: tuple[str, ...]
-    expected: Observation
-    uncertain: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)

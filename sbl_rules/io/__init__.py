@@ -14,6 +14,7 @@ True
 """
 
 from .atomic import atomic_write
+from .dot import dumps_dot
 from .formats import (
     EXTENSIONS,
     MAX_FILE_SIZE,
@@ -47,6 +48,7 @@ __all__ = [
     "atomic_write",
     "custom_error",
     "dumps",
+    "dumps_dot",
     "dumps_json",
     "dumps_yaml",
     "format_of",

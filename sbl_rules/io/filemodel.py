@@ -10,32 +10,34 @@ format version gets its own models beside these and an entry in
 
 Clause fields hold notation strings or the structured form of
 :mod:`.clauses`; they are validated by an iterative walker, never by
-pydantic's recursion, so clauses of any accepted depth are safe.
+pydantic's recursion, so clauses of any accepted depth are safe. The
+building blocks are in :mod:`.filetypes`, the optional ``learner`` section
+(the saved state of the learner that made the model) in :mod:`.learnerfile`.
 """
 
 from __future__ import annotations
 
-import math
 from types import SimpleNamespace
 from typing import Annotated, Any, Literal
 
-from pydantic import (
-    BaseModel,
-    ConfigDict,
-    PlainSerializer,
-    PlainValidator,
-    ValidationInfo,
-    WithJsonSchema,
-    field_validator,
-    model_validator,
-)
+from pydantic import PlainValidator, ValidationInfo, WithJsonSchema, field_validator, model_validator
 
-from ..ast import Clause, check_name
-from ..errors import ModelError
-from ..model import DEFAULT_PRIORITY, FORMAT_VERSION, Provenance, Rule, WorldModel, check_rule_id, model_issues
-from ..observation import Observation
-from ..ops import Op, parse_op
-from .clauses import ClauseDataError, clause_from_data, clause_to_data, operator_symbols
+from ..model import DEFAULT_PRIORITY, FORMAT_VERSION, Provenance, Rule, WorldModel, model_issues
+from ..ops import Op
+from .clauses import clause_to_data
+from .filetypes import (
+    CLAUSE_SCHEMA_MARK,
+    ConditionClause,
+    FeatureStateV1,
+    Name,
+    ObservationV1,
+    Operator,
+    PredictionClause,
+    RuleId,
+    StrictModel,
+    shown,
+)
+from .learnerfile import LearnerV1
 from .located import custom_error
 
 __all__ = [
@@ -43,6 +45,7 @@ __all__ = [
     "FILE_KIND",
     "FILE_MODELS",
     "FeatureStateV1",
+    "LearnerV1",
     "ObservationV1",
     "ProvenanceV1",
     "RuleV1",
@@ -53,157 +56,11 @@ __all__ = [
 FILE_KIND: Literal["world-model"] = "world-model"
 """The value of the ``sbl`` key that marks a world-model file."""
 
-CLAUSE_SCHEMA_MARK = "x-sbl-clause"
-"""Placeholder key in a clause field's JSON Schema, replaced by a ``$ref`` in :mod:`.schema`."""
-
-_NAME_PATTERN = "^[A-Za-z_][A-Za-z0-9_]*$"
-_ID_PATTERN = "^[A-Za-z0-9_][A-Za-z0-9_.\\-]*$"
-
-
-class StrictModel(BaseModel):
-    """The strict base of every file model."""
-
-    model_config = ConfigDict(
-        extra="forbid", frozen=True, strict=True, allow_inf_nan=False, use_attribute_docstrings=True
-    )
-
-
-def _name(value: object) -> str:
-    if not isinstance(value, str):
-        raise custom_error(f"expected a name such as RedWall, not {_shown(value)}")
-    try:
-        return check_name(value)
-    except ModelError as error:
-        raise custom_error(str(error)) from None
-
-
-def _rule_id(value: object) -> str:
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        raise custom_error(f'a rule id is a string: write it in quotes, e.g. "{value}"')
-    try:
-        return check_rule_id(value)
-    except ModelError as error:
-        raise custom_error(str(error)) from None
-
-
-def _number(value: object) -> int | float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise custom_error(f"expected a number, not {_shown(value)}")
-    if not math.isfinite(value):
-        raise custom_error(f"must be a finite number, not {value!r}")
-    return value
-
-
-def _size(value: object) -> int | float:
-    size = _number(value)
-    if size < 0:
-        raise custom_error(f"a size is not negative, not {size!r}")
-    return size
-
 
 def _version(value: object) -> Literal[1]:
     if type(value) is not int or value != 1:
-        raise custom_error(f"expected the integer 1, not {_shown(value)}")
+        raise custom_error(f"expected the integer 1, not {shown(value)}")
     return 1
-
-
-def _operator(value: object) -> Op:
-    if isinstance(value, Op):
-        return value
-    if not isinstance(value, str):
-        raise custom_error(f"expected an operator such as '%' or 'x<', not {_shown(value)}")
-    try:
-        return parse_op(value)
-    except ValueError:
-        raise custom_error(f"unknown operator {value!r}") from None
-
-
-def _clause_validator(kind: Literal["condition", "prediction"]) -> Any:
-    def validate(value: object) -> Clause:
-        try:
-            return clause_from_data(value, kind)
-        except ClauseDataError as error:
-            raise custom_error(str(error), error.problems) from None
-
-    return validate
-
-
-def _shown(value: object) -> str:
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, (tuple, list)):
-        return "a list"
-    if value is None:
-        return "null"
-    return repr(value)
-
-
-Name = Annotated[str, PlainValidator(_name), WithJsonSchema({"type": "string", "pattern": _NAME_PATTERN})]
-RuleId = Annotated[str, PlainValidator(_rule_id), WithJsonSchema({"type": "string", "pattern": _ID_PATTERN})]
-Number = Annotated[float, PlainValidator(_number), WithJsonSchema({"type": "number"})]
-Size = Annotated[float, PlainValidator(_size), WithJsonSchema({"type": "number", "minimum": 0})]
-Operator = Annotated[
-    Op, PlainValidator(_operator), PlainSerializer(lambda op: op.value), WithJsonSchema({"enum": operator_symbols()})
-]
-ConditionClause = Annotated[
-    Clause,
-    PlainValidator(_clause_validator("condition")),
-    PlainSerializer(clause_to_data),
-    WithJsonSchema({CLAUSE_SCHEMA_MARK: "condition"}),
-]
-PredictionClause = Annotated[
-    Clause,
-    PlainValidator(_clause_validator("prediction")),
-    PlainSerializer(clause_to_data),
-    WithJsonSchema({CLAUSE_SCHEMA_MARK: "prediction"}),
-]
-
-
-class FeatureStateV1(StrictModel):
-    """A present visual feature: its pixel area and centroid."""
-
-    size: Size
-    """Pixel area, not negative."""
-    x: Number
-    """Centroid column."""
-    y: Number
-    """Centroid row."""
-
-
-class ObservationV1(StrictModel):
-    """What the perceptor saw: the present features and the sensor readings."""
-
-    features: dict[Name, FeatureStateV1] = {}
-    """Present features by name; a feature not listed is absent."""
-    sensors: dict[Name, Number] = {}
-    """Scalar sensor readings by name, e.g. the range sensor."""
-
-    @model_validator(mode="after")
-    def _names_unique(self) -> ObservationV1:
-        clash = sorted(self.features.keys() & self.sensors.keys())
-        if clash:
-            problems = [(("sensors", name), f"{name} is both a feature and a sensor", None, None) for name in clash]
-            raise custom_error("", problems)
-        return self
-
-    def to_ast(self) -> Observation:
-        """The :class:`~sbl_rules.observation.Observation` this describes."""
-        return Observation({n: (s.size, s.x, s.y) for n, s in self.features.items()}, dict(self.sensors))
-
-    @classmethod
-    def from_ast(cls, observation: Observation) -> ObservationV1:
-        """The file form of ``observation``."""
-        features = {n: FeatureStateV1(size=s.size, x=s.x, y=s.y) for n, s in observation.features.items()}
-        return cls(features=features, sensors=dict(observation.sensors))
-
-    def to_data(self) -> dict[str, Any]:
-        """Plain data in file order; empty parts are left out."""
-        data: dict[str, Any] = {}
-        if self.features:
-            data["features"] = {n: {"size": s.size, "x": s.x, "y": s.y} for n, s in self.features.items()}
-        if self.sensors:
-            data["sensors"] = dict(self.sensors)
-        return data
 
 
 class RuleV1(StrictModel):
@@ -328,6 +185,8 @@ class WorldModelV1(StrictModel):
     """World, seed and sbl version that produced the model."""
     rules: tuple[RuleV1, ...] = ()
     """The rules, in the order they were learned or written."""
+    learner: LearnerV1 | None = None
+    """The saved state of the learner that made the model, to resume it exactly; absent for an authored model."""
 
     @field_validator("actions", "priority")
     @classmethod
@@ -337,8 +196,8 @@ class WorldModelV1(StrictModel):
         problems = []
         for index, value in enumerate(values):
             if value in seen:
-                shown = value.value if isinstance(value, Op) else value
-                problems.append(((index,), f"{what} {shown} is listed twice", None, None))
+                text = value.value if isinstance(value, Op) else value
+                problems.append(((index,), f"{what} {text} is listed twice", None, None))
             seen.add(value)
         if problems:
             raise custom_error("", problems)
@@ -347,11 +206,18 @@ class WorldModelV1(StrictModel):
     def issues(self) -> list[tuple[tuple[str | int, ...], str]]:
         """Every violated model invariant, as ``(path in the file, message)``."""
         rules = tuple(rule.to_ast() for rule in self.rules)
-        shape = SimpleNamespace(actions=self.actions, priority=self.priority, rules=rules, format_version=self.version)
+        learner = self.learner.to_ast() if self.learner is not None else None
+        shape = SimpleNamespace(
+            actions=self.actions, priority=self.priority, rules=rules, format_version=self.version, learner=learner
+        )
         found = []
         for issue in model_issues(shape):  # type: ignore[arg-type]
             field = _ISSUE_FIELDS.get(issue.field, issue.field)
-            path: tuple[str | int, ...] = (field,) if issue.rule_index is None else ("rules", issue.rule_index, field)
+            path: tuple[str | int, ...]
+            if issue.rule_index is not None:
+                path = ("rules", issue.rule_index, field)
+            else:
+                path = tuple(int(part) if part.isdigit() else part for part in field.split("."))
             found.append((path, issue.message))
         return found
 
@@ -368,6 +234,7 @@ class WorldModelV1(StrictModel):
             rules=tuple(rule.to_ast() for rule in self.rules),
             provenance=provenance,
             format_version=self.version,
+            learner=self.learner.to_ast() if self.learner is not None else None,
         )
 
     @classmethod
@@ -381,12 +248,13 @@ class WorldModelV1(StrictModel):
             priority=model.priority,
             provenance=ProvenanceV1(world=provenance.world, seed=provenance.seed, sbl_version=provenance.sbl_version),
             rules=tuple(RuleV1.from_ast(rule) for rule in model.rules),
+            learner=LearnerV1.from_ast(model.learner) if model.learner is not None else None,
         )
 
     def to_data(self) -> dict[str, Any]:
-        """Plain data in file order: the header always, then the rules."""
+        """Plain data in file order: the header always, then the rules, then the learner when there is one."""
         provenance = self.provenance
-        return {
+        data: dict[str, Any] = {
             "sbl": self.sbl,
             "version": self.version,
             "actions": list(self.actions),
@@ -394,6 +262,9 @@ class WorldModelV1(StrictModel):
             "provenance": {"world": provenance.world, "seed": provenance.seed, "sbl_version": provenance.sbl_version},
             "rules": [rule.to_data() for rule in self.rules],
         }
+        if self.learner is not None:
+            data["learner"] = self.learner.to_data()
+        return data
 
 
 FILE_MODELS: dict[int, type[WorldModelV1]] = {FORMAT_VERSION: WorldModelV1}

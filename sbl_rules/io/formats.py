@@ -5,7 +5,8 @@ Reading goes text → located plain data (:mod:`.yamlsafe`, :mod:`.jsonsafe`)
 :class:`~sbl_rules.model.WorldModel`. Writing goes the other way and is
 canonical: the same model always gives the same bytes, clauses as canonical
 notation strings, keys in a fixed order, rule fields at their default left
-out, and every header field written.
+out, every header field written, and the learner section (when the model
+has one) last.
 """
 
 from __future__ import annotations
@@ -185,14 +186,30 @@ def _yaml_data(data: dict[str, Any]) -> dict[str, Any]:
         if "sources" in rule:
             rule["sources"] = _Flow(rule["sources"])
         for name in ("before_past", "after_past"):
-            observation = rule.get(name)
-            if observation is None:
-                continue
-            for feature, state in observation.get("features", {}).items():
-                observation["features"][feature] = _FlowMap(state)
-            if "sensors" in observation:
-                observation["sensors"] = _FlowMap(observation["sensors"])
+            _yaml_observation(rule.get(name))
+    learner = data.get("learner")
+    if learner is not None:
+        for name in ("observation", "goal_scene", "plan_failed_at"):
+            _yaml_observation(learner.get(name))
+        for step in learner.get("plan", ()):
+            step["rules"] = _Flow(step["rules"])
+            _yaml_observation(step["expected"])
+            if "uncertain" in step:
+                step["uncertain"] = _Flow(step["uncertain"])
+        for transition in learner.get("failed_transitions", ()):
+            _yaml_observation(transition["before"])
+            transition["rules"] = _Flow(transition["rules"])
     return data
+
+
+def _yaml_observation(observation: dict[str, Any] | None) -> None:
+    """Write each feature's attributes and the sensors of ``observation`` in flow style, in place."""
+    if observation is None:
+        return
+    for feature, state in observation.get("features", {}).items():
+        observation["features"][feature] = _FlowMap(state)
+    if "sensors" in observation:
+        observation["sensors"] = _FlowMap(observation["sensors"])
 
 
 def dumps_yaml(model: WorldModel) -> str:

@@ -16,11 +16,16 @@ string), blank lines are ignored. A line is a rule in the notation of
 
     @instance 1 before {RedWall: 1200 160 70, WhiteFloor: 9000 160 200, Range: 190} after {RedWall: 1500 160 70}
 
+    @learner {"seed": 7, "rng_state": 1234, "rng_inc": 5679, ...}
+
 Header directives are optional, each at most once, anywhere in the file; a
 missing one takes the :class:`~sbl_rules.model.WorldModel` default. A rule
 without a label takes its 1-based position among the file's rule lines as
-its id, or the next integer no other rule uses. ``docs/language.md`` is the
-full reference.
+its id, or the next integer no other rule uses. ``@learner`` carries the
+saved state of the learner that made the model, as the canonical one-line
+JSON of the ``learner`` section of a YAML or JSON file
+(:mod:`sbl_rules.io.learnerfile`), so that converting between the three
+formats keeps it. ``docs/language.md`` is the full reference.
 """
 
 from __future__ import annotations
@@ -33,16 +38,19 @@ from typing import NamedTuple, cast
 from lark import Token
 
 from ..ast import check_name
-from ..errors import ModelError, NotationError, Problem
+from ..errors import ModelError, ModelFileError, NotationError, Problem
+from ..io.learnerfile import LearnerV1
+from ..io.located import Locator, load_located, validate_located
+from ..learning import LearnerState
 from ..model import DEFAULT_PRIORITY, FORMAT_VERSION, Provenance, Rule, WorldModel, model_issues
 from ..observation import Observation
 from ..ops import Op, parse_op
 from .parser import RuleSite, parse_instance, parse_rule_site
 from .printer import format_observation, format_rule
 
-__all__ = ["DIRECTIVES", "dumps_sbl", "loads_sbl"]
+__all__ = ["DIRECTIVES", "dumps_sbl", "learner_json", "loads_sbl"]
 
-DIRECTIVES = ("format", "actions", "priority", "provenance", "instance")
+DIRECTIVES = ("format", "actions", "priority", "provenance", "instance", "learner")
 """The directives of a ``.sbl`` file, in the order a canonical file writes them."""
 
 _HEADER = "# sbl world model"
@@ -62,6 +70,7 @@ class _Draft(NamedTuple):
     rules: tuple[Rule, ...]
     provenance: Provenance
     format_version: int
+    learner: LearnerState | None
 
 
 def _quote(text: str) -> str:
@@ -75,7 +84,8 @@ def dumps_sbl(model: WorldModel) -> str:
     ``@actions``, ``@priority``, ``@provenance``, every one always written),
     when there are rules a blank line and the rules in model order, and, when any rule records its
     last successful instance, a blank line and one ``@instance`` line a rule
-    in rule order.
+    in rule order; when the model carries a learner state, a blank line and
+    its ``@learner`` line.
     """
     provenance = model.provenance
     pairs = [
@@ -97,7 +107,14 @@ def dumps_sbl(model: WorldModel) -> str:
     if instances:
         lines.append("")
         lines += [_instance_line(rule) for rule in instances]
+    if model.learner is not None:
+        lines += ["", f"@learner {learner_json(model.learner)}"]
     return "\n".join(lines) + "\n"
+
+
+def learner_json(state: LearnerState) -> str:
+    """The canonical one-line JSON of ``state``: the ``learner`` section of a JSON file, without line breaks."""
+    return json.dumps(LearnerV1.from_ast(state).to_data(), ensure_ascii=False, allow_nan=False)
 
 
 def _instance_line(rule: Rule) -> str:
@@ -134,6 +151,8 @@ class _Reader:
         self.sites: list[tuple[int, RuleSite]] = []
         self.rule_lines = 0
         self.instances: list[tuple[int, Token, Observation, Observation]] = []
+        self.learner: LearnerState | None = None
+        self.learner_site: tuple[Locator, int, int] | None = None
 
     def fail(self, line: int, column: int, message: str) -> None:
         self.problems.append(Problem(self.source, line, column, message))
@@ -241,6 +260,24 @@ class _Reader:
             return None
         return int(text)
 
+    def read_learner(self, number: int, column: int, args: list[tuple[str, int]], rest: str) -> None:
+        text = rest.strip()
+        start = column + len("@learner") + len(rest) - len(rest.lstrip())
+        if not text:
+            self.fail(number, column, '@learner takes the learner state as one line of JSON: @learner {"seed": 0, ...}')
+            return
+        try:
+            data, locator = load_located(text, self.source, syntax="json")
+            section = validate_located(LearnerV1, data, locator)
+            self.learner = section.to_ast()
+        except ModelFileError as error:
+            self.problems.extend(_on_line(problem, number, start) for problem in error.problems)
+            return
+        except ModelError as error:
+            self.fail(number, start, str(error))
+            return
+        self.learner_site = (locator, number, start)
+
     def instance(self, number: int, content: str) -> None:
         try:
             id_token, before, after = parse_instance(content, source=self.source)
@@ -283,6 +320,11 @@ class _Reader:
     def model_problems(self, draft: _Draft) -> None:
         directive = {"format_version": "format", "actions": "actions", "priority": "priority"}
         for issue in model_issues(cast(WorldModel, draft)):
+            if issue.field.startswith("learner.") and self.learner_site is not None:
+                locator, number, start = self.learner_site
+                path = [int(part) if part.isdigit() else part for part in issue.field.split(".")[1:]]
+                self.problems.append(_on_line(locator.problem(path, issue.message), number, start))
+                continue
             if issue.rule_index is None:
                 line, column = self.directive_lines.get(directive.get(issue.field, ""), (1, 1))
                 self.fail(line, column, issue.message)
@@ -292,6 +334,12 @@ class _Reader:
             if issue.field == "sources":
                 token = next((t for t in site.sources if f"source {t.value} " in issue.message), token)
             self.fail(line, (token.column or 1) if token is not None else 1, issue.message)
+
+
+def _on_line(problem: Problem, number: int, start: int) -> Problem:
+    """A problem found in the one-line JSON of ``@learner``, moved to its place in the file."""
+    column = start + problem.column - 1 if problem.line == 1 else start
+    return problem._replace(line=number, column=column)
 
 
 def loads_sbl(text: str, *, source: str = "<string>") -> WorldModel:
@@ -314,11 +362,15 @@ def loads_sbl(text: str, *, source: str = "<string>") -> WorldModel:
     if not reader.problems:
         reader.number_unlabelled()
         rules = reader.attach_instances()
-        draft = _Draft(reader.actions, reader.priority, tuple(rules), reader.provenance, reader.format_version)
+        draft = _Draft(
+            reader.actions, reader.priority, tuple(rules), reader.provenance, reader.format_version, reader.learner
+        )
         reader.model_problems(draft)
     if reader.problems:
         raise NotationError(sorted(reader.problems, key=lambda p: (p.line, p.column)))
     try:
-        return WorldModel(draft.actions, draft.priority, draft.rules, draft.provenance, draft.format_version)
+        return WorldModel(
+            draft.actions, draft.priority, draft.rules, draft.provenance, draft.format_version, draft.learner
+        )
     except ModelError as error:
         raise NotationError([Problem(source, 1, 1, str(error))]) from None

@@ -1,0 +1,176 @@
+"""``sbl learn``: one learning run of the simulated robot, as in the paper's section VII.
+
+::
+
+    sbl learn --world box --preset A --seed 3 --goal-scene red-blue --goal-after 60 --max-actions 400
+    sbl learn --preset E --interactive --out box.yaml
+    sbl learn --resume box.yaml --goal "(OBJ1, >, 20000)" --json
+
+The robot starts at a random pose drawn from ``--seed`` and learns with one of
+Table 1's presets (``A``-``H``). A goal, a condition clause (``--goal``) or
+one of the world's goal scenes (``--goal-scene``), is assigned after
+``--goal-after`` actions; the run stops when it is reached or after
+``--max-actions``. Live progress is printed one line an event (rules created,
+split and refined, surprises, plans, the goal), in the spirit of the paper's
+Fig. 4, then a summary; ``--json`` prints instead, as the last line, one JSON
+object of the run's figures. ``--interactive`` is set E: each recommended
+action is shown on standard error and a person presses Enter to confirm it or
+types another action's label. ``--out`` saves the learned model (with the
+learner's state) atomically, as YAML, JSON or ``.sbl`` by its extension;
+``--resume`` goes on from such a model. Bad arguments exit 2 with a message.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import TextIO
+
+from sbl_rules import SblError
+
+__all__ = ["describe_event", "learn", "register"]
+
+
+def _count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number 0 or more, not {text!r}")
+    return value
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add ``learn`` to the ``sbl`` parser."""
+    from sbl_engine.experiments.presets import PRESETS
+
+    parser = subparsers.add_parser(
+        "learn",
+        help="let the simulated robot learn (and seek a goal)",
+        description="One learning run of the simulated robot with one of Table 1's presets.",
+    )
+    parser.add_argument("--world", default="box", metavar="W", help="world name or file (default: box)")
+    parser.add_argument(
+        "--preset",
+        default="A",
+        type=str.upper,
+        choices=tuple(PRESETS),
+        metavar="P",
+        help="Table 1's set A-H (default: A)",
+    )
+    parser.add_argument(
+        "--seed", type=_count, default=0, metavar="N", help="seed of the pose, noise and agent (default: 0)"
+    )
+    parser.add_argument("--max-actions", type=_count, default=400, metavar="K", help="most actions (default: 400)")
+    goal = parser.add_mutually_exclusive_group()
+    goal.add_argument("--goal", metavar="CLAUSE", help="a goal condition clause, e.g. '(OBJ1, >, 20000)'")
+    goal.add_argument("--goal-scene", metavar="NAME", help="one of the world's goal scenes, e.g. red-blue")
+    parser.add_argument("--goal-after", type=_count, default=0, metavar="K", help="assign the goal after K actions")
+    parser.add_argument("--out", metavar="MODEL", help="save the learned model (.yaml, .json or .sbl)")
+    parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model")
+    parser.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")
+    parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
+    parser.set_defaults(handler=learn)
+
+
+def learn(args: argparse.Namespace) -> int:
+    """Run ``sbl learn``; returns the exit status."""
+    from sbl_engine.experiments.run import run_learning
+    from sbl_rules.io.formats import format_of, load_model, save_model
+
+    if args.out is not None:
+        format_of(args.out)
+    resume = load_model(args.resume) if args.resume is not None else None
+    goal = args.goal if args.goal is not None else args.goal_scene
+    if goal is None and args.goal_after:
+        raise SblError("sbl learn: --goal-after needs --goal or --goal-scene")
+    operator = _console() if args.interactive else None
+    on_event = None if args.json else _printer(sys.stdout)
+    result = run_learning(
+        world=args.world,
+        preset=args.preset,
+        seed=args.seed,
+        max_actions=args.max_actions,
+        goal=goal,
+        goal_after=args.goal_after,
+        resume=resume,
+        operator=operator,
+        on_event=on_event,
+    )
+    if args.out is not None:
+        save_model(result.agent.to_model(), Path(args.out))
+    summary = result.summary()
+    if args.json:
+        print(json.dumps(summary, sort_keys=True))
+    else:
+        _print_summary(summary, args.out)
+    return 0
+
+
+def _console() -> Callable[..., str]:
+    from sbl_engine.learner import console_operator
+
+    def read(prompt: str) -> str:
+        sys.stderr.write(prompt)
+        sys.stderr.flush()
+        return sys.stdin.readline()
+
+    def write(text: str) -> None:
+        print(text, file=sys.stderr)
+
+    return console_operator(read, write)
+
+
+def describe_event(event: object) -> str | None:
+    """One line of the live trace for ``event``, or ``None`` for events not worth a line."""
+    from sbl_engine.learner import events as ev
+
+    if isinstance(event, ev.RuleCreated):
+        rule = event.rule
+        return f"{event.step:5d} created rule {rule.id}: {rule.conditions} -> {rule.action} -> {rule.predictions}"
+    if isinstance(event, ev.Surprise):
+        return f"{event.step:5d} surprise: rule {event.rule_id}"
+    if isinstance(event, ev.RuleSplit):
+        return f"{event.step:5d} split rule {event.rule.id} on {event.reason}: complement {event.complement.id}"
+    if isinstance(event, ev.RuleRefined):
+        return f"{event.step:5d} refined rules {event.rule.id} and {event.complement.id} on {event.reason}"
+    if isinstance(event, ev.RuleAbstracted):
+        return f"{event.step:5d} abstract rule {event.rule.id}"
+    if isinstance(event, ev.GoalSet):
+        return f"{event.step:5d} goal set"
+    if isinstance(event, ev.PlanFound):
+        return f"{event.step:5d} plan: {' '.join(step.action for step in event.plan.steps)}"
+    if isinstance(event, ev.PlanNotFound):
+        return f"{event.step:5d} no plan ({event.expanded} expanded)"
+    if isinstance(event, ev.PlanAbandoned):
+        return f"{event.step:5d} plan dropped: {event.reason}"
+    if isinstance(event, ev.GoalReached):
+        return f"{event.step:5d} goal reached {'by plan' if event.by_plan else 'without a plan'}"
+    return None
+
+
+def _printer(stream: TextIO) -> Callable[[object], None]:
+    def show(event: object) -> None:
+        line = describe_event(event)
+        if line is not None:
+            print(line, file=stream)
+
+    return show
+
+
+def _print_summary(summary: dict[str, object], out: str | None) -> None:
+    print(
+        f"set {summary['preset']}, seed {summary['seed']}: {summary['actions']} actions, "
+        f"{summary['predictions']} predictions, {summary['surprises']} surprises "
+        f"(by third: {', '.join(str(n) for n in summary['surprises_by_third'])}), "  # type: ignore[attr-defined]
+        f"{summary['rules']} rules, {summary['seconds']} s"
+    )
+    if summary["goal_reached"]:
+        how = f"by a plan of {summary['plan_length']} steps" if summary["reached_by_plan"] else "without a plan"
+        print(f"goal reached after {summary['goal_at']} actions, {how}")
+    if out is not None:
+        print(f"model saved to {out}")

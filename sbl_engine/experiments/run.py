@@ -1,0 +1,325 @@
+"""One learning run on the simulated robot, as in the paper's section VII.
+
+:func:`run_learning` puts the robot of a world at a random pose drawn from the
+seed, gives it a preset's actions, sensors, priority and action selection
+(:mod:`.presets`), and lets the agent learn for up to ``max_actions``. A goal —
+a condition clause or one of the world's goal scenes — is assigned after
+``goal_after`` actions (runtime goal assignment, section VII.A); the run stops
+when it is reached or at ``max_actions``. Everything is drawn from the seed, so
+a run is the same for the same arguments.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from functools import partial
+from typing import Any
+
+import numpy as np
+
+from sbl_engine.learner import Agent, Event, GoalReached, Operator, PlanFound, Surprise
+from sbl_engine.learner.acting import ActionContext
+from sbl_engine.learner.surprise import Significance
+from sbl_engine.planning.goals import GoalScene
+from sbl_engine.robot import RobotEnvironment
+from sbl_engine.robot.adapter import RANGE_SENSOR
+from sbl_engine.robot.goals import sees_goal
+from sbl_engine.robot.worldfile import WorldFile
+from sbl_rules import Clause, ModelError, Observation, WorldModel
+from sbl_rules.notation.parser import parse_condition
+
+from .presets import Preset
+from .presets import preset as find_preset
+
+__all__ = [
+    "RunResult",
+    "VisionOnly",
+    "environment_for",
+    "robot_significance",
+    "run_learning",
+    "scripted_operator",
+]
+
+EventSink = Callable[[Event], None]
+
+
+class VisionOnly:
+    """A robot without its range sensor: every observation lacks ``Range``.
+
+    Every other attribute is the wrapped :class:`RobotEnvironment`'s, and the
+    goal scenes lose the reading too, so they ask only what the camera sees.
+    """
+
+    def __init__(self, robot: RobotEnvironment) -> None:
+        self.robot = robot
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.robot, name)
+
+    @property
+    def world(self) -> WorldFile:
+        """The robot's world file."""
+        return self.robot.world
+
+    @property
+    def goal_names(self) -> tuple[str, ...]:
+        """The world's goal scenes, by name."""
+        return self.robot.goal_names
+
+    @property
+    def actions(self) -> tuple[str, ...]:
+        """The robot's action labels."""
+        return self.robot.actions
+
+    def observe(self) -> Observation:
+        """The robot's observation without the range reading."""
+        return _without_range(self.robot.observe())
+
+    def perform(self, action: str) -> None:
+        """Perform ``action`` on the robot."""
+        self.robot.perform(action)
+
+    def goal_observation(self, name: str) -> Observation:
+        """Goal scene ``name`` without the range reading."""
+        return _without_range(self.robot.goal_observation(name))
+
+    def sees_goal(self, name: str, observation: Observation | None = None) -> bool:
+        """Whether ``observation`` (the current one by default) sees goal scene ``name``."""
+        current = self.observe() if observation is None else observation
+        return sees_goal(current, self.goal_observation(name), self.robot.world.goal_tolerance)
+
+
+def _without_range(observation: Observation) -> Observation:
+    sensors = {name: value for name, value in observation.sensors.items() if name != RANGE_SENSOR}
+    return Observation(observation.features, sensors)
+
+
+Robot = RobotEnvironment | VisionOnly
+
+
+def environment_for(world: str, chosen: Preset, seed: int) -> Robot:
+    """The robot of ``world`` with the preset's actions and sensors, at a random pose drawn from ``seed``."""
+    robot = RobotEnvironment(world, seed=seed, action_set=chosen.action_set)
+    robot.place_randomly(seed)
+    return robot if chosen.has_range else VisionOnly(robot)
+
+
+def robot_significance(robot: Robot) -> Significance:
+    """The smallest differences the learner notices on ``robot``: its perceptor's rounding.
+
+    See ``docs/robot.md`` (*What the learner notices*).
+    """
+    settings = robot.world.perceptor
+    return Significance(size=0.0, position=float(settings.position_quantum), sensor=0.0)
+
+
+def scripted_operator(seed: int) -> Operator:
+    """The stand-in for set E's human: each action chosen at random and repeated two or three times.
+
+    It follows the agent's plan when there is one (a person watching the robot
+    would let it go to its goal) and otherwise picks an action, uniformly, and
+    repeats it two or three times, as the paper's operator did to test a new
+    rule at once.
+    """
+    rng = np.random.Generator(np.random.PCG64(seed + 7919))
+    pending: list[str] = []
+
+    def operator(recommended: str, context: ActionContext) -> str:
+        if context.source == "plan":
+            pending.clear()
+            return recommended
+        if not pending:
+            action = context.actions[int(rng.integers(len(context.actions)))]
+            pending.extend([action] * int(rng.integers(2, 4)))
+        return pending.pop(0)
+
+    return operator
+
+
+@dataclass(frozen=True, slots=True)
+class RunResult:
+    """What one learning run did (Table 2's counters and the goal's fate).
+
+    Attributes:
+        preset: the preset's letter.
+        seed: the seed.
+        world: the world's name.
+        actions: actions performed.
+        predictions: rule validations.
+        surprises: failed validations.
+        rules: rules learned, abstract ones included.
+        goal_reached: whether the goal was reached.
+        reached_by_plan: whether the action that reached it came from a plan.
+        plan_length: the length of the plan that reached the goal, or ``None``.
+        goal_at: how many actions had been performed when the goal was reached, or ``None``.
+        seconds: wall-clock time of the run.
+        surprises_by_third: surprises in each third of the actions performed.
+        agent: the agent, with its model (``agent.to_model()``).
+    """
+
+    preset: str
+    seed: int
+    world: str
+    actions: int
+    predictions: int
+    surprises: int
+    rules: int
+    goal_reached: bool
+    reached_by_plan: bool
+    plan_length: int | None
+    goal_at: int | None
+    seconds: float
+    surprises_by_third: tuple[int, int, int]
+    agent: Agent = field(repr=False, compare=False)
+
+    def summary(self) -> dict[str, object]:
+        """The result as plain JSON data (without the agent)."""
+        return {
+            "preset": self.preset,
+            "seed": self.seed,
+            "world": self.world,
+            "actions": self.actions,
+            "predictions": self.predictions,
+            "surprises": self.surprises,
+            "rules": self.rules,
+            "goal_reached": self.goal_reached,
+            "reached_by_plan": self.reached_by_plan,
+            "plan_length": self.plan_length,
+            "goal_at": self.goal_at,
+            "seconds": round(self.seconds, 3),
+            "surprises_by_third": list(self.surprises_by_third),
+        }
+
+
+def _goal(robot: Robot, goal: str | Clause | None) -> tuple[GoalScene | Clause | None, str | None]:
+    """The goal to give the agent, and the scene's name when it is one of the world's scenes."""
+    if goal is None or isinstance(goal, Clause):
+        return goal, None
+    if goal in robot.goal_names:
+        return GoalScene(robot.goal_observation(goal)), goal
+    try:
+        return parse_condition(goal, source="<goal>"), None
+    except Exception as error:
+        known = ", ".join(robot.goal_names)
+        raise ModelError(f"goal {goal!r} is neither a goal scene ({known}) nor a condition clause: {error}") from None
+
+
+def run_learning(
+    world: str = "box",
+    preset: str | Preset = "A",
+    seed: int = 0,
+    max_actions: int = 400,
+    goal: str | Clause | None = None,
+    goal_after: int = 0,
+    resume: WorldModel | None = None,
+    operator: Operator | None = None,
+    on_event: EventSink | None = None,
+) -> RunResult:
+    """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
+
+    Args:
+        world: the world's name or file.
+        preset: a preset letter (Table 1) or a :class:`Preset`.
+        seed: seeds the start pose, every noise stream and the agent.
+        max_actions: the most actions performed.
+        goal: a condition clause (text or :class:`Clause`) or the name of one of the world's goal scenes.
+        goal_after: the goal is assigned after this many actions.
+        resume: a model to go on from: its rules, and its learner state when it carries one
+            (``WorldModel.learner``; the agent then resumes its counters, random stream and goal).
+            The robot is put at the seed's pose all the same, and the agent re-reads what it sees,
+            as after being moved by hand.
+        operator: who confirms or overrides each action; set E's scripted stand-in when the
+            preset's selection is ``human`` and none is given.
+        on_event: called with every event, as it happens.
+
+    Raises:
+        ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
+    """
+    chosen = preset if isinstance(preset, Preset) else _preset(preset)
+    if max_actions < 0 or goal_after < 0:
+        raise ModelError("max_actions and goal_after must not be negative")
+    start = time.perf_counter()
+    robot = environment_for(world, chosen, seed)
+    target, scene = _goal(robot, goal)
+    if operator is None and chosen.selection == "human":
+        operator = scripted_operator(seed)
+    settings: dict[str, object] = {
+        "exploration": "random" if chosen.selection == "random" else "biased",
+        "operator": operator,
+        "significance": robot_significance(robot),
+    }
+    if scene is not None:
+        settings["matcher"] = partial(_sees, robot)
+    if resume is not None and resume.learner is not None:
+        agent = Agent.resume(resume, None, robot, **settings)
+        agent.observe()
+    else:
+        agent = Agent(robot, seed=seed, priority=chosen.priority, model=resume, world=robot.world.name, **settings)  # type: ignore[arg-type]
+    return _live(agent, chosen, seed, robot, max_actions, target, goal_after, on_event, start)
+
+
+def _preset(name: str) -> Preset:
+    try:
+        return find_preset(name)
+    except KeyError as error:
+        raise ModelError(str(error.args[0])) from None
+
+
+def _sees(robot: Robot, observation: Observation, scene: Observation) -> bool:
+    return sees_goal(observation, scene, robot.world.goal_tolerance)
+
+
+def _live(
+    agent: Agent,
+    chosen: Preset,
+    seed: int,
+    robot: Robot,
+    max_actions: int,
+    goal: GoalScene | Clause | None,
+    goal_after: int,
+    on_event: EventSink | None,
+    start: float,
+) -> RunResult:
+    surprised: list[int] = []
+    plan_lengths: list[int] = []
+    reached: list[GoalReached] = []
+    agent.subscribe(lambda event: reached.append(event) if isinstance(event, GoalReached) else None)
+    if on_event is not None:
+        agent.subscribe(on_event)
+    for done in range(max_actions):
+        if goal is not None and done == goal_after:
+            agent.set_goal(goal)
+            if reached:
+                break
+        events = agent.step()
+        surprised.append(sum(1 for event in events if isinstance(event, Surprise)))
+        plan_lengths.extend(len(event.plan.steps) for event in events if isinstance(event, PlanFound))
+        if reached:
+            break
+    last = reached[-1] if reached else None
+    counters = agent.counters
+    thirds = _thirds(surprised)
+    return RunResult(
+        preset=chosen.name,
+        seed=seed,
+        world=robot.world.name,
+        actions=counters.actions,
+        predictions=counters.predictions,
+        surprises=counters.surprises,
+        rules=counters.rules,
+        goal_reached=last is not None,
+        reached_by_plan=last is not None and last.by_plan,
+        plan_length=plan_lengths[-1] if last is not None and last.by_plan and plan_lengths else None,
+        goal_at=agent.counters.actions if last is not None else None,
+        seconds=time.perf_counter() - start,
+        surprises_by_third=thirds,
+        agent=agent,
+    )
+
+
+def _thirds(counts: list[int]) -> tuple[int, int, int]:
+    size = len(counts)
+    cuts = [0, size // 3, 2 * size // 3, size]
+    return (sum(counts[cuts[0] : cuts[1]]), sum(counts[cuts[1] : cuts[2]]), sum(counts[cuts[2] : cuts[3]]))

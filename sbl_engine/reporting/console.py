@@ -1,0 +1,141 @@
+"""Learner events as lines a person reads live, in the spirit of the paper's trace (Fig. 4).
+
+::
+
+    Action 12: a3 (explore); Selected Prediction Rules = 3
+    Prediction Rule = 3 was successful, update last successful instance
+    Surprise: rule 1 predicted (RedWall, >) OR NOT (WhiteFloor, ~) on {RedWall: ...} → {RedWall: ...}
+    Split on (WhiteFloor, %, 0): Rule 1 ~ 3: ... | Rule 3 ~ 1: ...
+    Total Rules Learned = 22
+    Total Actions = 46, Total Predictions = 62, Total Surprises = 4
+
+:func:`format_event` formats one event; :class:`EventPrinter` is a subscriber
+that prints every event and keeps the rules it has seen, so that a surprise
+can name what the rule predicted before it was split or refined.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterable, Mapping
+from typing import TextIO
+
+from sbl_rules import Rule
+from sbl_rules.notation import format_clause, format_observation, format_rule
+
+from ..learner.events import (
+    ActionChosen,
+    Event,
+    GoalReached,
+    GoalSet,
+    NoChange,
+    PlanAbandoned,
+    PlanFound,
+    PlanNotFound,
+    PredictionSucceeded,
+    RuleAbstracted,
+    RuleCreated,
+    RuleRefined,
+    RuleSplit,
+    Surprise,
+    SurpriseUnexplained,
+)
+from ..learner.state import Counters
+from ..planning.goals import GoalScene
+
+__all__ = ["EventPrinter", "format_counters", "format_event"]
+
+
+def _action(event: ActionChosen) -> str:
+    source = event.source if event.recommended == event.action else f"{event.source}, recommended {event.recommended}"
+    selected = ", ".join(event.selected) if event.selected else "none"
+    return f"Action {event.step + 1}: {event.action} ({source}); Selected Prediction Rules = {selected}"
+
+
+def _surprise(event: Surprise, rules: Mapping[str, Rule]) -> str:
+    seen = f"{format_observation(event.before)} → {format_observation(event.after)}"
+    rule = rules.get(event.rule_id)
+    if rule is None:
+        return f"Surprise: rule {event.rule_id} failed on {seen}"
+    return f"Surprise: rule {event.rule_id} predicted {format_clause(rule.predictions)} on {seen}"
+
+
+def _goal(event: GoalSet) -> str:
+    if event.goal is None:
+        return "Goal cleared"
+    if isinstance(event.goal, GoalScene):
+        return f"Goal set: the scene {format_observation(event.goal.scene)}"
+    return f"Goal set: {format_clause(event.goal.clause)}"
+
+
+def format_event(event: Event, rules: Mapping[str, Rule] | None = None) -> str:
+    """One line describing ``event``.
+
+    Args:
+        event: any learner event.
+        rules: the rules as they were before the event, by id; with them, a
+            surprise names what the failed rule predicted.
+    """
+    if isinstance(event, ActionChosen):
+        return _action(event)
+    if isinstance(event, PredictionSucceeded):
+        return f"Prediction Rule = {event.rule_id} was successful, update last successful instance"
+    if isinstance(event, Surprise):
+        return _surprise(event, rules or {})
+    if isinstance(event, SurpriseUnexplained):
+        return f"Surprise of rule {event.rule_id} unexplained: no reason found, the rule stays"
+    if isinstance(event, RuleCreated):
+        return f"New rule: {format_rule(event.rule)}"
+    if isinstance(event, NoChange):
+        return f"No change seen after {event.action}: no rule created"
+    if isinstance(event, RuleSplit):
+        return f"Split on {event.reason}: {format_rule(event.rule)} | {format_rule(event.complement)}"
+    if isinstance(event, RuleRefined):
+        return f"Refined on {event.reason}: {format_rule(event.rule)} | {format_rule(event.complement)}"
+    if isinstance(event, RuleAbstracted):
+        return f"Abstracted: {format_rule(event.rule)}"
+    if isinstance(event, PlanFound):
+        return f"Plan found: {', '.join(event.plan.actions) or 'nothing to do'} ({len(event.plan)} actions)"
+    if isinstance(event, PlanNotFound):
+        return f"No plan found ({event.expanded} nodes expanded): exploring"
+    if isinstance(event, PlanAbandoned):
+        return f"Plan abandoned: {event.reason}"
+    if isinstance(event, GoalSet):
+        return _goal(event)
+    if isinstance(event, GoalReached):
+        return "Goal reached by the plan" if event.by_plan else "Goal reached"
+    raise TypeError(f"not a learner event: {type(event).__name__}")
+
+
+def format_counters(counters: Counters) -> str:
+    """The paper's closing lines: ``Total Rules Learned = 22`` and the totals of actions, predictions, surprises."""
+    return (
+        f"Total Rules Learned = {counters.rules}\n"
+        f"Total Actions = {counters.actions}, Total Predictions = {counters.predictions}, "
+        f"Total Surprises = {counters.surprises}"
+    )
+
+
+class EventPrinter:
+    """A subscriber that prints each event as a line of :func:`format_event`.
+
+    Args:
+        stream: where the lines go (standard output by default); flushed per line.
+        rules: the rules the learner starts with (``agent.rules``), to name
+            what a failed rule predicted.
+    """
+
+    def __init__(self, stream: TextIO | None = None, rules: Iterable[Rule] = ()) -> None:
+        self.stream = stream
+        self.rules: dict[str, Rule] = {rule.id: rule for rule in rules}
+
+    def __call__(self, event: Event) -> None:
+        """Print ``event``, then remember the rules it brings."""
+        stream = self.stream if self.stream is not None else sys.stdout
+        stream.write(format_event(event, self.rules) + "\n")
+        stream.flush()
+        if isinstance(event, (RuleCreated, RuleAbstracted)):
+            self.rules[event.rule.id] = event.rule
+        elif isinstance(event, (RuleSplit, RuleRefined)):
+            self.rules[event.rule.id] = event.rule
+            self.rules[event.complement.id] = event.complement

@@ -1,0 +1,14 @@
+sbl: world-model
+version: 1
+actions: [FORWARD]
+rules:
+  - id: '1'
+    when: (RedWall, %, 0)
+    action: FORWARD
+    then: (RedWall, >)
+learner:
+  seed: 7
+  rng_state: '209742087758353479161695787878859462812'
+  rng_inc: 278272906083703887290699702293328866393
+  rng_has_uint32: 2
+  next_rule_id: 2
