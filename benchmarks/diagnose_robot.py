@@ -2,7 +2,8 @@
 
 Runs the agent on ``box`` with the paper's set A settings (six actions, vision
 and range, priority ``% ~ x> x< > < =``, biased selection) for a few seeds and
-prints, per seed, the surprises in each window of actions, the rule count, and
+prints, per seed, the surprises in each window of actions and each third (with the
+share of validations that failed), the rule count, and
 the rules surprised most often with the atoms of their predictions that failed
 (feature, operator, the attribute before and after).
 
@@ -27,7 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from sbl_engine.experiments.presets import PRESETS
 from sbl_engine.experiments.run import environment_for, robot_significance
-from sbl_engine.learner import Agent, Surprise
+from sbl_engine.learner import Agent, PredictionSucceeded, Surprise
 from sbl_engine.learner.surprise import EXACT
 from sbl_engine.semantics import attribute, prediction_holds
 from sbl_rules import Observation, Prediction
@@ -57,12 +58,16 @@ def diagnose(seed: int, actions: int, window: int, exact: bool, top: int) -> Non
     reasons: dict[str, Counter[str]] = {}
     per_window: list[int] = []
     per_step: list[int] = []
+    validated: list[int] = []
     start = time.perf_counter()
     for step in range(actions):
         if step % window == 0:
             per_window.append(0)
         per_step.append(0)
+        validated.append(0)
         for event in agent.step():
+            if isinstance(event, (Surprise, PredictionSucceeded)):
+                validated[-1] += 1
             if isinstance(event, Surprise):
                 per_window[-1] += 1
                 per_step[-1] += 1
@@ -73,14 +78,16 @@ def diagnose(seed: int, actions: int, window: int, exact: bool, top: int) -> Non
                     reasons.setdefault(event.rule_id, Counter())[text.split(" (")[0]] += 1
     seconds = time.perf_counter() - start
     counters = agent.counters
-    thirds = [sum(per_step[j * actions // 3 : (j + 1) * actions // 3]) for j in range(3)]
+    cuts = [(j * actions // 3, (j + 1) * actions // 3) for j in range(3)]
+    thirds = [sum(per_step[a:b]) for a, b in cuts]
+    rates = [f"{sum(per_step[a:b]) / max(1, sum(validated[a:b])):.0%}" for a, b in cuts]
     print(
         f"seed {seed}: {counters.actions} actions, {counters.predictions} predictions, "
         f"{counters.surprises} surprises, {counters.rules} rules ({counters.abstract_rules} abstract), "
         f"{counters.created} created, {counters.splits} splits, {counters.refinements} refinements, "
         f"{counters.unexplained} unexplained, {seconds:.1f} s"
     )
-    print(f"  surprises per {window}: {per_window}  thirds: {thirds}")
+    print(f"  surprises per {window}: {per_window}  thirds: {thirds}  share of validations by third: {rates}")
     for rule_id, count in surprises.most_common(top):
         rule = agent.memory.get(rule_id)
         text = f"{rule.conditions} -> {rule.action} -> {rule.predictions}" if rule else "?"

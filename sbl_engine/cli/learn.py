@@ -31,17 +31,9 @@ from typing import TextIO
 
 from sbl_rules import SblError
 
+from .arguments import count
+
 __all__ = ["describe_event", "learn", "register"]
-
-
-def _count(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = -1
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected a whole number 0 or more, not {text!r}")
-    return value
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -63,13 +55,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         help="Table 1's set A-H (default: A)",
     )
     parser.add_argument(
-        "--seed", type=_count, default=0, metavar="N", help="seed of the pose, noise and agent (default: 0)"
+        "--seed", type=count, default=0, metavar="N", help="seed of the pose, noise and agent (default: 0)"
     )
-    parser.add_argument("--max-actions", type=_count, default=400, metavar="K", help="most actions (default: 400)")
+    parser.add_argument("--max-actions", type=count, default=400, metavar="K", help="most actions (default: 400)")
     goal = parser.add_mutually_exclusive_group()
     goal.add_argument("--goal", metavar="CLAUSE", help="a goal condition clause, e.g. '(OBJ1, >, 20000)'")
     goal.add_argument("--goal-scene", metavar="NAME", help="one of the world's goal scenes, e.g. red-blue")
-    parser.add_argument("--goal-after", type=_count, default=0, metavar="K", help="assign the goal after K actions")
+    parser.add_argument("--goal-after", type=count, default=0, metavar="K", help="assign the goal after K actions")
     parser.add_argument("--out", metavar="MODEL", help="save the learned model (.yaml, .json or .sbl)")
     parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model")
     parser.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")

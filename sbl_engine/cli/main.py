@@ -17,7 +17,18 @@ from sbl_rules import SblError, __version__
 
 __all__ = ["COMMANDS", "build_parser", "main"]
 
-COMMANDS: tuple[str, ...] = ("check", "convert", "export", "fmt", "learn", "prove", "world")
+COMMANDS: tuple[str, ...] = (
+    "check",
+    "convert",
+    "demo",
+    "experiments",
+    "export",
+    "fmt",
+    "learn",
+    "plan",
+    "prove",
+    "world",
+)
 """Sub-command modules of :mod:`sbl_engine.cli`, in the order ``--help`` lists them."""
 
 

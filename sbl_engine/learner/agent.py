@@ -427,7 +427,6 @@ class Agent:
         )
 
 
-
 def _relied_on_surprised(done: PlanStep, events: tuple[Event, ...]) -> bool:
     """Whether a rule the plan step relied on was surprised; surprises of other rules leave the plan standing
     (the outcome is still compared with the step's expected observation)."""

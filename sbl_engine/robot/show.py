@@ -11,8 +11,6 @@ sensor's beam), the camera image, and the perceptor's segmentation of it
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -20,6 +18,7 @@ import cv2
 import numpy as np
 
 from sbl_rules import Observation
+from sbl_rules.io import atomic_write
 
 from .camera import Camera
 from .geometry import BoxBounds, Pose, cast_rays, sensor_origin
@@ -149,24 +148,12 @@ def render_panels(
     return _strip([top_down(world, pose, camera_image.shape[0]), camera_image, seen])
 
 
-def _write_atomically(path: str | Path, data: bytes) -> None:
-    target = Path(path)
-    handle, temporary = tempfile.mkstemp(dir=target.parent or Path("."), prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-        os.replace(temporary, target)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-
-
 def save_png(path: str | Path, image: np.ndarray) -> None:
     """Write an RGB ``uint8`` image to ``path`` as PNG, atomically."""
     ok, encoded = cv2.imencode(".png", cv2.cvtColor(np.ascontiguousarray(image), cv2.COLOR_RGB2BGR))
     if not ok:
         raise OSError(f"{path}: OpenCV could not encode the PNG")
-    _write_atomically(path, encoded.tobytes())
+    atomic_write(path, encoded.tobytes())
 
 
 def save_gif(path: str | Path, frames: Sequence[np.ndarray], frame_ms: int = 250) -> None:
@@ -182,4 +169,4 @@ def save_gif(path: str | Path, frames: Sequence[np.ndarray], frame_ms: int = 250
     ok, encoded = cv2.imencodeanimation(".gif", animation)
     if not ok:
         raise OSError(f"{path}: OpenCV could not encode the GIF")
-    _write_atomically(path, encoded.tobytes())
+    atomic_write(path, encoded.tobytes())

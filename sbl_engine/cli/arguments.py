@@ -1,0 +1,22 @@
+"""Argument types shared by the sub-commands, so that each refuses bad input the same way."""
+
+from __future__ import annotations
+
+import argparse
+
+__all__ = ["count"]
+
+
+def count(text: str) -> int:
+    """A whole number, 0 or more (``--seed``, ``--max-actions``, ``--goal-after``).
+
+    Raises:
+        argparse.ArgumentTypeError: anything else; argparse turns it into exit 2.
+    """
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number 0 or more, not {text!r}")
+    return value

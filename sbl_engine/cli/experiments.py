@@ -1,0 +1,124 @@
+"""``sbl experiments``: the paper's Tables 1 and 2 in simulation, in parallel or on a Dask cluster.
+
+::
+
+    sbl experiments --seeds 20 --out results/
+    sbl experiments --sets A,D --seeds 4 --max-actions 200 --workers 2
+    sbl experiments --world box-inverted --seeds 10 --out results-inverted/
+    sbl experiments --dask tcp://scheduler:8786 --seeds 20 --json
+
+Every set of ``--sets`` (Table 1's ``A``-``H``, all by default) is run for
+seeds ``0 .. N-1`` (:mod:`sbl_engine.experiments.sweep`: a random start pose
+and goal corner from the seed, the goal assigned on a schedule, runs that reach
+the goal without a plan rerun). The trials run in ``--workers`` processes (the
+machine's cores by default; 1 runs them here, one after the other), or on the
+Dask cluster at ``--dask`` (needs the ``cluster`` extra). Table 2, ours beside
+the paper's, is printed as Markdown (``--json``: as JSON); ``--out DIR`` also
+writes ``table.md``, ``table.json``, ``runs.json`` and ``table.png`` there.
+One line a finished trial goes to standard error. Bad arguments exit 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+from sbl_rules import ModelError
+
+__all__ = ["experiments", "parse_sets", "register"]
+
+
+def parse_sets(text: str) -> tuple[str, ...]:
+    """``"A,c"`` as ``("A", "C")``; every letter must be one of Table 1's sets, each once."""
+    from sbl_engine.experiments.presets import PRESETS
+
+    names = tuple(part.strip().upper() for part in text.split(",") if part.strip())
+    unknown = [name for name in names if name not in PRESETS]
+    if not names or unknown:
+        raise argparse.ArgumentTypeError(
+            f"unknown set {', '.join(unknown) or '(none)'}: expected a comma-separated list of {', '.join(PRESETS)}"
+        )
+    if len(set(names)) != len(names):
+        raise argparse.ArgumentTypeError(f"a set is named twice in {text!r}")
+    return names
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number 1 or more, not {text!r}")
+    return value
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add ``experiments`` to the ``sbl`` parser."""
+    parser = subparsers.add_parser(
+        "experiments",
+        help="reproduce the paper's Tables 1 and 2 in simulation",
+        description="Run Table 1's sets over seeds and print Table 2 beside the paper's.",
+    )
+    parser.add_argument("--sets", type=parse_sets, default=None, metavar="A,...,H", help="the sets (default: all)")
+    parser.add_argument("--seeds", type=_positive, default=20, metavar="N", help="seeds a set (default: 20)")
+    parser.add_argument("--world", default="box", metavar="W", help="world name or file (default: box)")
+    parser.add_argument("--max-actions", type=_positive, default=400, metavar="K", help="budget a run (default: 400)")
+    parser.add_argument("--workers", type=_positive, default=None, metavar="K", help="processes (default: cores)")
+    parser.add_argument("--dask", metavar="ADDRESS", help="run on the Dask scheduler at ADDRESS instead")
+    parser.add_argument("--out", metavar="DIR", help="write table.md, table.json, runs.json and table.png here")
+    parser.add_argument("--json", action="store_true", help="print the table as JSON instead of Markdown")
+    parser.set_defaults(handler=experiments)
+
+
+def _progress(result: dict[str, Any]) -> None:
+    goal = "by plan" if result["reached_by_plan"] else ("by chance" if result["goal_reached"] else "not reached")
+    print(
+        f"{result['preset']} seed {result['trial_seed']}: {result['actions']} actions, "
+        f"{result['surprises']} surprises, {result['rules']} rules, goal {goal}, {result['reruns']} reruns",
+        file=sys.stderr,
+        flush=True,
+    )
+
+
+def _dask_executor(address: str) -> tuple[Any, Any]:
+    try:
+        from distributed import Client
+    except ImportError:
+        raise ModelError("--dask needs the 'cluster' extra: pip install 'sbl[cluster]'") from None
+    try:
+        client = Client(address, timeout=30)
+    except (OSError, TimeoutError) as error:
+        raise ModelError(f"cannot reach the Dask scheduler at {address!r}: {error}") from None
+    return client, client.get_executor()
+
+
+def experiments(args: argparse.Namespace) -> int:
+    """Run the sweep and print (and write) its Table 2."""
+    from sbl_engine.experiments.presets import PRESETS
+    from sbl_engine.experiments.sweep import default_workers, process_executor, sweep
+    from sbl_engine.experiments.table import markdown, table, table_json, write_report
+    from sbl_engine.robot.worldfile import load_world
+
+    world = load_world(args.world).name
+    sets = args.sets or tuple(PRESETS)
+    options = {"sets": sets, "seeds": args.seeds, "world": args.world, "max_actions": args.max_actions}
+    if args.dask:
+        client, executor = _dask_executor(args.dask)
+        try:
+            results = sweep(**options, executor=executor, on_result=_progress)
+        finally:
+            client.close()
+    else:
+        workers = args.workers or default_workers()
+        if workers == 1:
+            results = sweep(**options, on_result=_progress)
+        else:
+            with process_executor(workers) as pool:
+                results = sweep(**options, executor=pool, on_result=_progress)
+    report = table(results, world, args.seeds, args.max_actions)
+    if args.out:
+        write_report(args.out, report, results)
+    sys.stdout.write(table_json(report) if args.json else markdown(report))
+    return 0

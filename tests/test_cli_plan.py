@@ -1,0 +1,82 @@
+"""``sbl plan``: going on from a saved model to a goal scene, and its error contract."""
+
+import json
+
+import pytest
+
+from sbl_engine.cli import main
+from sbl_engine.experiments.run import run_learning
+from sbl_rules.io.formats import load_model, save_model
+
+KEYS = {
+    "preset",
+    "seed",
+    "actions",
+    "predictions",
+    "surprises",
+    "rules",
+    "goal_reached",
+    "reached_by_plan",
+    "plan_length",
+    "seconds",
+}
+
+
+@pytest.fixture(scope="module")
+def model_file(tmp_path_factory):
+    """A model learned by a short run, with the learner's state."""
+    path = tmp_path_factory.mktemp("plan") / "box.yaml"
+    save_model(run_learning(seed=0, max_actions=30).agent.to_model(), path)
+    return path
+
+
+def test_json_has_the_keys_of_learn_and_the_counters_go_on_from_the_model(model_file, tmp_path, capsys):
+    out = tmp_path / "on.json"
+    argv = ["plan", "--model", str(model_file), "--world", "box", "--goal-scene", "red-blue"]
+    status = main([*argv, "--seed", "5", "--max-actions", "6", "--json", "--out", str(out)])
+    figures = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert set(figures) >= KEYS
+    assert status == (0 if figures["reached_by_plan"] else 1)
+    assert (figures["preset"], figures["seed"]) == ("A", 5)
+    assert 30 < figures["actions"] <= 36
+    assert figures["goal_reached"] or figures["actions"] == 36
+    saved = load_model(out)
+    assert saved.learner is not None and saved.learner.actions == figures["actions"]
+    assert {rule.id for rule in load_model(model_file).rules} <= {rule.id for rule in saved.rules}
+
+
+def test_the_default_seed_is_the_models_plus_one_and_a_summary_is_printed(model_file, capsys):
+    status = main(["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--max-actions", "3"])
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[-2].startswith("set A, seed 1: ") and " actions in this run (" in lines[-2]
+    assert status == (0 if "reached by a plan" in lines[-1] else 1)
+
+
+def test_a_bad_model_file_is_located_and_exits_1(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("sbl: world-model\nversion: 1\nrules:\n  - id: 1\n    action: [\n")
+    assert main(["plan", "--model", str(bad), "--goal-scene", "red-blue"]) == 1
+    error = capsys.readouterr().err
+    assert error.startswith(f"{bad}:") and error.split(":")[1].isdigit() and "Traceback" not in error
+    assert main(["plan", "--model", str(tmp_path / "missing.yaml"), "--goal-scene", "red-blue"]) == 1
+    assert "missing.yaml" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "extra",
+    [
+        ["--goal-scene", "nowhere"],
+        ["--goal-scene", "red-blue", "--out", "x.txt"],
+        ["--goal-scene", "red-blue", "--world", "atlantis"],
+    ],
+)
+def test_bad_arguments_exit_2_without_a_traceback(model_file, extra, capsys):
+    assert main(["plan", "--model", str(model_file), "--max-actions", "2", *extra]) == 2
+    error = capsys.readouterr().err
+    assert error and "Traceback" not in error
+
+
+def test_missing_arguments_exit_2(model_file):
+    with pytest.raises(SystemExit) as stopped:
+        main(["plan", "--model", str(model_file)])
+    assert stopped.value.code == 2

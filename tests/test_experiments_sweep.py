@@ -1,0 +1,177 @@
+"""The experiment sweep: schedule, reruns, Table 2 in Markdown and JSON, the CLI, and the same numbers on Dask."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from sbl_engine.cli.main import main
+from sbl_engine.experiments.sweep import (
+    GOAL_AFTER,
+    GOAL_SCENES,
+    MAX_RERUNS,
+    Trial,
+    attempt_seed,
+    process_executor,
+    run_trial,
+    schedule,
+    sweep,
+    trials_of,
+)
+from sbl_engine.experiments.table import COLUMNS, PAPER_TABLE_2, markdown, table, table_json, write_report
+
+
+def _without_seconds(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    return [{key: value for key, value in result.items() if key != "seconds"} for result in results]
+
+
+def test_schedule_is_a_function_of_set_and_seed() -> None:
+    first = [schedule(name, seed) for name in "ABH" for seed in range(12)]
+    assert first == [schedule(name, seed) for name in "ABH" for seed in range(12)]
+    assert {trial.goal_after for trial in first if trial.preset == "A"} == set(GOAL_AFTER.values())
+    assert {trial.goal_after for trial in first if trial.preset != "A"} == {
+        GOAL_AFTER["short"],
+        GOAL_AFTER["traversed"],
+    }
+    assert {trial.goal for trial in first} <= set(GOAL_SCENES)
+    assert len({trial.goal for trial in first}) > 1
+    assert all(schedule("A", seed).goal == schedule("G", seed).goal for seed in range(12))
+
+
+def test_trials_reject_unknown_sets_and_bad_counts() -> None:
+    assert [(t.preset, t.seed) for t in trials_of(["b", "D"], 2)] == [("B", 0), ("B", 1), ("D", 0), ("D", 1)]
+    for sets, seeds, budget in ((["Z"], 1, 10), ([], 1, 10), (["A"], 0, 10), (["A"], 1, 0)):
+        with pytest.raises(ValueError):
+            trials_of(sets, seeds, max_actions=budget)
+
+
+class _ByChanceUntil:
+    """A run function whose goal is reached without a plan while the seed is below ``threshold``."""
+
+    def __init__(self, threshold: int) -> None:
+        self.threshold = threshold
+        self.seeds: list[int] = []
+
+    def __call__(self, *, world: str, preset: str, seed: int, max_actions: int, goal: str, goal_after: int) -> dict:
+        self.seeds.append(seed)
+        chance = seed < self.threshold
+        planned = not chance and seed % 2 == 1
+        return {"preset": preset, "seed": seed, "actions": 50 + seed % 7, "predictions": 10, "surprises": 3,
+                "rules": 5, "goal_reached": chance or planned, "reached_by_plan": planned}  # fmt: skip
+
+
+def test_runs_reaching_the_goal_by_chance_are_rerun_and_counted() -> None:
+    trial = Trial("B", 3, "box", "red-blue", 60, 100)
+    run = _ByChanceUntil(attempt_seed(3, 2))
+    result = run_trial(trial, run=run)
+    assert run.seeds == [attempt_seed(3, k) for k in range(3)]
+    assert (result["reruns"], result["given_up"], result["seed"], result["trial_seed"]) == (2, False, run.seeds[-1], 3)
+    endless = _ByChanceUntil(10**9)
+    gave_up = run_trial(trial, run=endless, max_reruns=MAX_RERUNS)
+    assert (len(endless.seeds), gave_up["reruns"], gave_up["given_up"]) == (MAX_RERUNS + 1, MAX_RERUNS, True)
+
+
+def test_table_counts_reruns_and_keeps_given_up_trials_out() -> None:
+    results = sweep(["C"], seeds=4, run=_ByChanceUntil(2))
+    results.append(run_trial(Trial("C", 9, "box", "red-blue", 60, 100), run=_ByChanceUntil(10**9), max_reruns=1))
+    row = table(results, "box", 4, 100)["sets"]["C"]["ours"]
+    assert (row["experiments"], row["reruns"], row["given_up"]) == (4, 2 + 1, 1)
+    kept = results[:4]
+    assert row["goal_percent"] == 100 * sum(r["reached_by_plan"] for r in kept) / 4
+    assert row["actions"] == [min(r["actions"] for r in kept), sum(r["actions"] for r in kept) / 4,
+                              max(r["actions"] for r in kept)]  # fmt: skip
+
+
+def _markdown_rows(text: str) -> dict[str, dict[str, str]]:
+    lines = [line for line in text.splitlines() if line.startswith("|")]
+    header = [cell.strip() for cell in lines[0].strip("|").split("|")]
+    rows = [[cell.strip() for cell in line.strip("|").split("|")] for line in lines[2:]]
+    return {row[0]: dict(zip(header, row, strict=True)) for row in rows}
+
+
+def _numbers(cell: str) -> list[float]:
+    return [float(part) for part in cell.split(" / ")]
+
+
+def test_cli_writes_markdown_and_json_that_agree(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "results"
+    argv = ["experiments", "--sets", "H,a", "--seeds", "2", "--max-actions", "12", "--workers", "1"]
+    assert main([*argv, "--world", "box-inverted", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    report = json.loads((out / "table.json").read_text())
+    text = (out / "table.md").read_text()
+    assert printed == text == markdown(report)
+    assert report["world"] == "box-inverted" and "`box-inverted`" in text
+    assert list(report["sets"]) == ["A", "H"]
+    rows = _markdown_rows(text)
+    assert list(rows) == ["A", "H"] and list(rows["H"]) == list(COLUMNS)
+    for name, row in rows.items():
+        ours, paper = report["sets"][name]["ours"], report["sets"][name]["paper"]
+        assert paper == PAPER_TABLE_2[name]
+        assert int(row["Runs"]) + int(row["Given up"]) == 2
+        assert _numbers(row["Actions min/avg/max"]) == ours["actions"]
+        assert _numbers(row["Surprises min/avg/max"]) == ours["surprises"]
+        assert _numbers(row["Rules min/avg/max"]) == ours["rules"]
+        assert float(row["Preds avg"]) == ours["predictions"] and float(row["Goal %"]) == ours["goal_percent"]
+        assert _numbers(row["Paper actions"]) == paper["actions"] and int(row["Paper goal %"]) == paper["goal_percent"]
+    runs = json.loads((out / "runs.json").read_text())
+    assert [(r["preset"], r["trial_seed"], r["world"]) for r in runs] == [
+        ("H", 0, "box-inverted"), ("H", 1, "box-inverted"), ("A", 0, "box-inverted"), ("A", 1, "box-inverted")
+    ]  # fmt: skip
+    assert (out / "table.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert main([*argv, "--world", "box-inverted", "--json"]) == 0
+    assert capsys.readouterr().out == table_json(report)
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["--sets", "A,Q"],
+        ["--sets", "A,A"],
+        ["--sets", ""],
+        ["--seeds", "0"],
+        ["--seeds", "two"],
+        ["--max-actions", "0"],
+        ["--workers", "-1"],
+    ],
+)
+def test_cli_rejects_bad_arguments_with_status_2(argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as stop:
+        main(["experiments", *argv])
+    assert stop.value.code == 2
+    error = capsys.readouterr().err
+    assert "Traceback" not in error and "error:" in error
+
+
+def test_cli_names_an_unknown_world_without_a_traceback(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["experiments", "--world", "no-such-world", "--seeds", "1", "--workers", "1"]) == 2
+    error = capsys.readouterr().err
+    assert "no-such-world" in error and "Traceback" not in error
+
+
+def test_a_dask_cluster_and_a_process_pool_give_the_serial_numbers() -> None:
+    import distributed
+
+    options: dict[str, Any] = {"sets": ["B", "F"], "seeds": 2, "max_actions": 30}
+    serial = sweep(**options)
+    with process_executor(2) as pool:
+        pooled = sweep(**options, executor=pool)
+    cluster = distributed.LocalCluster(n_workers=2, processes=True, host="127.0.0.1", dashboard_address=None)
+    with cluster, distributed.Client(cluster) as client:
+        clustered = sweep(**options, executor=client.get_executor())
+    assert [(r["preset"], r["trial_seed"]) for r in serial] == [("B", 0), ("B", 1), ("F", 0), ("F", 1)]
+    assert _without_seconds(serial) == _without_seconds(pooled) == _without_seconds(clustered)
+    assert len({(r["surprises"], r["rules"], r["predictions"]) for r in serial}) > 1
+
+
+def test_the_same_results_give_the_same_files(tmp_path: Path) -> None:
+    results = sweep(["A", "E"], seeds=3, run=_ByChanceUntil(1))
+    report = table(results, "box", 3, 100)
+    for name in ("one", "two"):
+        write_report(tmp_path / name, report, results)
+    for file in ("table.md", "table.json", "runs.json", "table.png"):
+        assert (tmp_path / "one" / file).read_bytes() == (tmp_path / "two" / file).read_bytes()
+    assert json.loads((tmp_path / "one" / "table.json").read_text()) == report
