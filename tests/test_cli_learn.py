@@ -35,7 +35,7 @@ def test_json_prints_the_runs_figures_as_the_last_line(capsys):
 def test_without_json_the_trace_and_a_summary_are_printed(capsys):
     assert main(["learn", "--preset", "b", "--seed", "1", "--max-actions", "15"]) == 0
     lines = capsys.readouterr().out.splitlines()
-    assert any(" created rule 1: " in line for line in lines)
+    assert any("New rule: Rule 1" in line for line in lines)
     assert lines[-1].startswith("set B, seed 1: 15 actions, ")
 
 

@@ -45,7 +45,7 @@ import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, TextIO
+from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
 
@@ -54,7 +54,6 @@ from .arguments import count
 if TYPE_CHECKING:
     from sbl_engine.experiments.run import RunResult
     from sbl_engine.learner import Event
-    from sbl_rules import Rule
 
 __all__ = [
     "DEFAULT_SEED",
@@ -65,7 +64,6 @@ __all__ = [
     "MAX_FRAMES",
     "PRESET",
     "PROGRESS_EVERY",
-    "DemoPrinter",
     "demo",
     "record_replay",
     "register",
@@ -125,62 +123,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.set_defaults(handler=demo)
 
 
-class DemoPrinter:
-    """A subscriber printing the events worth reading as they happen, and progress.
-
-    Rules created, split, refined and abstracted, surprises, plans and the goal
-    get one line each (:func:`~sbl_engine.reporting.format_event`, after the
-    action's number); every ``every`` actions a line of the running totals.
-
-    Args:
-        stream: where the lines go, flushed per line.
-        every: actions between progress lines.
-    """
-
-    def __init__(self, stream: TextIO, every: int = PROGRESS_EVERY) -> None:
-        self.stream = stream
-        self.every = every
-        self.actions = self.predictions = self.surprises = 0
-        self.rules: dict[str, Rule] = {}
-        """The rules seen so far, by id, so that a surprise names what its rule predicted."""
-
-    def __call__(self, event: Event) -> None:
-        """Print ``event`` when it is worth a line; keep the totals."""
-        from sbl_engine.learner import events as ev
-        from sbl_engine.reporting import format_event
-
-        if isinstance(event, ev.ActionChosen):
-            self._progress()
-            self.actions += 1
-            return
-        if isinstance(event, (ev.PredictionSucceeded, ev.Surprise)):
-            self.predictions += 1
-            self.surprises += isinstance(event, ev.Surprise)
-        if not isinstance(event, (ev.PredictionSucceeded, ev.NoChange, ev.SurpriseUnexplained)):
-            self._write(f"{event.step + 1:5d}  {format_event(event, self.rules)}")
-        self._remember(event)
-
-    def _remember(self, event: Event) -> None:
-        from sbl_engine.learner import events as ev
-
-        if isinstance(event, (ev.RuleCreated, ev.RuleAbstracted)):
-            self.rules[event.rule.id] = event.rule
-        elif isinstance(event, (ev.RuleSplit, ev.RuleRefined)):
-            self.rules[event.rule.id] = event.rule
-            self.rules[event.complement.id] = event.complement
-
-    def _progress(self) -> None:
-        if self.actions and self.actions % self.every == 0:
-            self._write(
-                f"----- {self.actions} actions, {self.predictions} predictions, "
-                f"{self.surprises} surprises, {len(self.rules)} rules seen"
-            )
-
-    def _write(self, line: str) -> None:
-        self.stream.write(line + "\n")
-        self.stream.flush()
-
-
 def demo(args: argparse.Namespace) -> int:
     """Run ``sbl demo``; returns 0 when the goal was reached by a plan, 1 otherwise."""
     from sbl_engine.reporting import plot_trace
@@ -209,7 +151,9 @@ def _learn(seed: int, max_actions: int, trace_path: Path) -> tuple[RunResult, li
     from sbl_engine.reporting import TraceWriter
 
     partial = trace_path.with_name(f".{trace_path.name}.partial")
-    printer = DemoPrinter(sys.stdout)
+    from sbl_engine.reporting import ProgressPrinter
+
+    printer = ProgressPrinter(sys.stdout, every=PROGRESS_EVERY)
     actions: list[str] = []
 
     def on_event(event: Event) -> None:

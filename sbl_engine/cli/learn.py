@@ -27,13 +27,12 @@ import json
 import sys
 from collections.abc import Callable
 from pathlib import Path
-from typing import TextIO
 
 from sbl_rules import SblError
 
 from .arguments import count
 
-__all__ = ["describe_event", "learn", "register"]
+__all__ = ["learn", "register"]
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -81,7 +80,9 @@ def learn(args: argparse.Namespace) -> int:
     if goal is None and args.goal_after:
         raise SblError("sbl learn: --goal-after needs --goal or --goal-scene")
     operator = _console() if args.interactive else None
-    on_event = None if args.json else _printer(sys.stdout)
+    from sbl_engine.reporting import ProgressPrinter
+
+    on_event = None if args.json else ProgressPrinter(sys.stdout)
     result = run_learning(
         world=args.world,
         preset=args.preset,
@@ -115,43 +116,6 @@ def _console() -> Callable[..., str]:
         print(text, file=sys.stderr)
 
     return console_operator(read, write)
-
-
-def describe_event(event: object) -> str | None:
-    """One line of the live trace for ``event``, or ``None`` for events not worth a line."""
-    from sbl_engine.learner import events as ev
-
-    if isinstance(event, ev.RuleCreated):
-        rule = event.rule
-        return f"{event.step:5d} created rule {rule.id}: {rule.conditions} -> {rule.action} -> {rule.predictions}"
-    if isinstance(event, ev.Surprise):
-        return f"{event.step:5d} surprise: rule {event.rule_id}"
-    if isinstance(event, ev.RuleSplit):
-        return f"{event.step:5d} split rule {event.rule.id} on {event.reason}: complement {event.complement.id}"
-    if isinstance(event, ev.RuleRefined):
-        return f"{event.step:5d} refined rules {event.rule.id} and {event.complement.id} on {event.reason}"
-    if isinstance(event, ev.RuleAbstracted):
-        return f"{event.step:5d} abstract rule {event.rule.id}"
-    if isinstance(event, ev.GoalSet):
-        return f"{event.step:5d} goal set"
-    if isinstance(event, ev.PlanFound):
-        return f"{event.step:5d} plan: {' '.join(step.action for step in event.plan.steps)}"
-    if isinstance(event, ev.PlanNotFound):
-        return f"{event.step:5d} no plan ({event.expanded} expanded)"
-    if isinstance(event, ev.PlanAbandoned):
-        return f"{event.step:5d} plan dropped: {event.reason}"
-    if isinstance(event, ev.GoalReached):
-        return f"{event.step:5d} goal reached {'by plan' if event.by_plan else 'without a plan'}"
-    return None
-
-
-def _printer(stream: TextIO) -> Callable[[object], None]:
-    def show(event: object) -> None:
-        line = describe_event(event)
-        if line is not None:
-            print(line, file=stream)
-
-    return show
 
 
 def _print_summary(summary: dict[str, object], out: str | None) -> None:

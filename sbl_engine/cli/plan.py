@@ -77,9 +77,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
 def plan(args: argparse.Namespace) -> int:
     """Run ``sbl plan``; returns the exit status."""
     from sbl_engine.experiments.run import run_learning
+    from sbl_engine.reporting import ProgressPrinter
     from sbl_rules.io.formats import format_of, load_model, save_model
-
-    from .demo import DemoPrinter
 
     if args.out is not None:
         format_of(args.out)
@@ -104,7 +103,7 @@ def plan(args: argparse.Namespace) -> int:
         max_actions=args.max_actions,
         goal=args.goal_scene,
         resume=model,
-        on_event=None if args.json else DemoPrinter(sys.stdout),
+        on_event=None if args.json else ProgressPrinter(sys.stdout),
     )
     if args.out is not None:
         save_model(result.agent.to_model(), Path(args.out))

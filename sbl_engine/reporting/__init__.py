@@ -11,13 +11,14 @@ are loaded on first use, so that tracing a run never imports OpenCV.
 
 from typing import Any
 
-from .console import EventPrinter, format_counters, format_event
+from .console import EventPrinter, ProgressPrinter, format_counters, format_event
 from .series import counters_from_trace
 from .trace import TraceError, TraceRecord, TraceWriter, event_record, observation_data, read_trace
 
 __all__ = [
     "PLOT_SIZE",
     "EventPrinter",
+    "ProgressPrinter",
     "TraceError",
     "TraceRecord",
     "TraceWriter",

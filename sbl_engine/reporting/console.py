@@ -43,7 +43,7 @@ from ..learner.events import (
 from ..learner.state import Counters
 from ..planning.goals import GoalScene
 
-__all__ = ["EventPrinter", "format_counters", "format_event"]
+__all__ = ["EventPrinter", "ProgressPrinter", "format_counters", "format_event"]
 
 
 def _action(event: ActionChosen) -> str:
@@ -116,6 +116,15 @@ def format_counters(counters: Counters) -> str:
     )
 
 
+def remember_rules(rules: dict[str, Rule], event: Event) -> None:
+    """Record in ``rules`` (by id) the rules ``event`` brings: created, abstracted, split or refined."""
+    if isinstance(event, (RuleCreated, RuleAbstracted)):
+        rules[event.rule.id] = event.rule
+    elif isinstance(event, (RuleSplit, RuleRefined)):
+        rules[event.rule.id] = event.rule
+        rules[event.complement.id] = event.complement
+
+
 class EventPrinter:
     """A subscriber that prints each event as a line of :func:`format_event`.
 
@@ -134,8 +143,49 @@ class EventPrinter:
         stream = self.stream if self.stream is not None else sys.stdout
         stream.write(format_event(event, self.rules) + "\n")
         stream.flush()
-        if isinstance(event, (RuleCreated, RuleAbstracted)):
-            self.rules[event.rule.id] = event.rule
-        elif isinstance(event, (RuleSplit, RuleRefined)):
-            self.rules[event.rule.id] = event.rule
-            self.rules[event.complement.id] = event.complement
+        remember_rules(self.rules, event)
+
+
+class ProgressPrinter:
+    """A subscriber printing the events worth reading as they happen, and progress.
+
+    Rules created, split, refined and abstracted, surprises, plans and the goal
+    get one line each (:func:`format_event`, after the action's number);
+    every ``every`` actions a line of the running totals. ``sbl demo``,
+    ``sbl learn`` and ``sbl plan`` print their live trace with it.
+
+    Args:
+        stream: where the lines go, flushed per line.
+        every: actions between progress lines.
+    """
+
+    def __init__(self, stream: TextIO, every: int = 20) -> None:
+        self.stream = stream
+        self.every = every
+        self.actions = self.predictions = self.surprises = 0
+        self.rules: dict[str, Rule] = {}
+        """The rules seen so far, by id, so that a surprise names what its rule predicted."""
+
+    def __call__(self, event: Event) -> None:
+        """Print ``event`` when it is worth a line; keep the totals."""
+        if isinstance(event, ActionChosen):
+            self._progress()
+            self.actions += 1
+            return
+        if isinstance(event, (PredictionSucceeded, Surprise)):
+            self.predictions += 1
+            self.surprises += isinstance(event, Surprise)
+        if not isinstance(event, (PredictionSucceeded, NoChange, SurpriseUnexplained)):
+            self._write(f"{event.step + 1:5d}  {format_event(event, self.rules)}")
+        remember_rules(self.rules, event)
+
+    def _progress(self) -> None:
+        if self.actions and self.actions % self.every == 0:
+            self._write(
+                f"----- {self.actions} actions, {self.predictions} predictions, "
+                f"{self.surprises} surprises, {len(self.rules)} rules seen"
+            )
+
+    def _write(self, line: str) -> None:
+        self.stream.write(line + "\n")
+        self.stream.flush()
