@@ -17,9 +17,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from sbl_rules import LocatedError, SblError
-from sbl_rules.io import UnknownFormatError, dumps, format_of, load_model
-from sbl_rules.io.atomic import atomic_write
+from sbl_rules.io import UnknownFormatError, dumps, format_of
+
+from .files import read_model, write_text
 
 __all__ = ["register", "run"]
 
@@ -44,18 +44,7 @@ def run(args: argparse.Namespace) -> int:
     except UnknownFormatError as error:
         print(f"sbl convert: {error}", file=sys.stderr)
         return 2
-    try:
-        model = load_model(args.input)
-    except LocatedError as error:
-        for problem in error.problems:
-            print(problem)
+    model = read_model(args.input)
+    if model is None:
         return 1
-    except SblError as error:
-        print(f"{args.input}:1:1: {error}")
-        return 1
-    try:
-        atomic_write(args.output, dumps(model, target))
-    except OSError as error:
-        print(f"{args.output}:1:1: cannot write the file: {error.strerror or error}")
-        return 1
-    return 0
+    return 0 if write_text(args.output, dumps(model, target)) else 1

@@ -20,8 +20,10 @@ from __future__ import annotations
 import argparse
 import sys
 
-from sbl_rules import LocatedError, SblError, WorldModel
-from sbl_rules.io import UnknownFormatError, atomic_write, dumps, dumps_dot, format_of, load_model
+from sbl_rules import WorldModel
+from sbl_rules.io import UnknownFormatError, dumps, dumps_dot, format_of
+
+from .files import read_model, write_text
 
 __all__ = ["TARGETS", "export_text", "register", "run"]
 
@@ -57,23 +59,12 @@ def run(args: argparse.Namespace) -> int:
     except UnknownFormatError as error:
         print(f"sbl export: {error}", file=sys.stderr)
         return 2
-    try:
-        model = load_model(args.model)
-    except LocatedError as error:
-        for problem in error.problems:
-            print(problem)
-        return 1
-    except SblError as error:
-        print(f"{args.model}:1:1: {error}")
+    model = read_model(args.model)
+    if model is None:
         return 1
     text = export_text(model, args.to)
     if args.out is None:
         sys.stdout.write(text)
         sys.stdout.flush()
         return 0
-    try:
-        atomic_write(args.out, text)
-    except OSError as error:
-        print(f"{args.out}:1:1: cannot write the file: {error.strerror or error}")
-        return 1
-    return 0
+    return 0 if write_text(args.out, text) else 1
