@@ -59,6 +59,10 @@ Kind = Literal["condition", "prediction"]
 
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 _RESERVED = frozenset({"AND", "OR", "NOT", "TRUE", "FALSE", "RULE", "ABSTRACT"})
+_VALID_NAMES: set[str] = set()
+"""Names already found valid: the planner builds many observations of the same few names."""
+_VALID_NAMES_KEPT = 1 << 16
+"""The most names remembered, so that a stream of new names cannot grow the set without bound."""
 _MASK = (1 << 63) - 1
 _PRIME = 0x100000001B3
 
@@ -72,10 +76,14 @@ def check_name(name: object, what: str = "feature") -> str:
     Raises:
         ModelError: the name is not a string, not an identifier or reserved.
     """
+    if type(name) is str and name in _VALID_NAMES:
+        return name
     if not isinstance(name, str) or not _NAME.match(name):
         raise ModelError(f"invalid {what} name {name!r}: expected an identifier such as RedWall")
     if name.upper() in _RESERVED:
         raise ModelError(f"invalid {what} name {name!r}: it is a keyword of the notation")
+    if type(name) is str and len(_VALID_NAMES) < _VALID_NAMES_KEPT:
+        _VALID_NAMES.add(name)
     return name
 
 

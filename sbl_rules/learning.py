@@ -7,8 +7,12 @@ next rule id, the last observation, the goal, the current plan
 last planning failure. A :class:`~sbl_rules.model.WorldModel` carries it in
 its ``learner`` field, and the file formats save it, so that a life stopped
 and resumed on an environment restored to the same pose continues exactly as
-if never stopped. Everything here is pure data: the engine turns the
-generator's integers back into a generator.
+if never stopped. A run on the simulated robot (``sbl learn``) also saves
+that environment: an :class:`EnvironmentState` (the robot's exact pose, its
+random streams, what its perceptor remembers, the goal the run assigned) in
+the state's ``environment`` field, so that a checkpoint resumes exactly too.
+Everything here is pure data: the engine turns the generators' integers
+back into generators.
 
 >>> state = LearnerState(seed=7, rng_state=2**100, rng_inc=3)
 >>> state.counters()["actions"]
@@ -17,6 +21,7 @@ generator's integers back into a generator.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 
 from .ast import Clause, check_name
@@ -24,7 +29,16 @@ from .errors import ModelError
 from .model import check_rule_id
 from .observation import Observation
 
-__all__ = ["COUNTED", "RNG_LIMITS", "LearnerState", "PlanStep"]
+__all__ = [
+    "COUNTED",
+    "RNG_LIMITS",
+    "EnvironmentState",
+    "GeneratorState",
+    "LearnerState",
+    "OperatorState",
+    "PlanStep",
+    "RememberedFeature",
+]
 
 COUNTED = (
     "actions",
@@ -79,6 +93,10 @@ class LearnerState:
         failed_transitions: plan steps that diverged, as (observation before, rule ids), oldest first.
         setbacks: plans dropped in a row since the last detour.
         exploring: exploratory actions left in the current detour.
+        experience: the learner's recent instances (observation before, action, observation
+            after), oldest first, from which it chooses the reasons of splits and refinements.
+        environment: the environment the learner lived in, as it was, when a
+            run saved it (``sbl learn``); ``None`` otherwise.
 
     Raises:
         ModelError: a field has the wrong type or is out of range, or two
@@ -112,11 +130,14 @@ class LearnerState:
     failed_transitions: tuple[tuple[Observation, tuple[str, ...]], ...] = ()
     setbacks: int = 0
     exploring: int = 0
+    experience: tuple[tuple[Observation, str, Observation], ...] = ()
+    environment: EnvironmentState | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.plan, tuple):
             object.__setattr__(self, "plan", tuple(self.plan))
         object.__setattr__(self, "failed_transitions", tuple((obs, tuple(ids)) for obs, ids in self.failed_transitions))
+        object.__setattr__(self, "experience", tuple(tuple(instance) for instance in self.experience))
         for field in fields(self):
             value = getattr(self, field.name)
             if field.type == "int" and not _is_int(value):
@@ -156,10 +177,177 @@ class LearnerState:
             _check_observation(before, f"failed_transitions[{index}]")
             for rule_id in ids:
                 check_rule_id(rule_id)
+        for index, instance in enumerate(self.experience):
+            if len(instance) != 3:
+                raise ModelError(f"learner state: experience[{index}] must be (before, action, after)")
+            before, action, after = instance
+            _check_observation(before, f"experience[{index}].before")
+            check_name(action, "action")
+            _check_observation(after, f"experience[{index}].after")
+        if self.environment is not None and not isinstance(self.environment, EnvironmentState):
+            raise ModelError("learner state: environment must be an EnvironmentState")
 
     def counters(self) -> dict[str, int]:
         """The counters it carries, by name."""
         return {name: getattr(self, name) for name in COUNTED}
+
+
+@dataclass(frozen=True, slots=True)
+class GeneratorState:
+    """A PCG64 generator's state as plain integers, as numpy's ``bit_generator.state`` holds it.
+
+    Attributes:
+        state: the 128-bit state.
+        inc: the 128-bit increment.
+        has_uint32: 1 when half of a 64-bit draw is buffered.
+        uinteger: the buffered 32-bit half.
+
+    Raises:
+        ModelError: a field is not an integer or out of its range (:data:`RNG_LIMITS`).
+    """
+
+    state: int
+    inc: int
+    has_uint32: int = 0
+    uinteger: int = 0
+
+    def __post_init__(self) -> None:
+        for field in fields(self):
+            value, limit = getattr(self, field.name), RNG_LIMITS[f"rng_{field.name}"]
+            if not _is_int(value) or not 0 <= value < limit:
+                raise ModelError(
+                    f"generator state: {field.name} must be an integer from 0 below {limit}, not {value!r}"
+                )
+
+
+@dataclass(frozen=True, slots=True)
+class RememberedFeature:
+    """A feature the robot's perceptor remembers: its label and its colour.
+
+    Attributes:
+        name: the label (``OBJ1``, ...), given in order of first sight.
+        colour: its point of the HSV colour cylinder, the one pixels are matched to.
+        rgb: its mean colour, 0-255 a channel (for people; the display alias comes from it).
+    """
+
+    name: str
+    colour: tuple[float, float, float]
+    rgb: tuple[int, int, int]
+
+    def __post_init__(self) -> None:
+        check_name(self.name)
+        object.__setattr__(self, "colour", _floats(self.colour, 3, f"feature {self.name}: colour"))
+        rgb = tuple(self.rgb)
+        if len(rgb) != 3 or not all(_is_int(v) and 0 <= v <= 255 for v in rgb):
+            raise ModelError(f"feature {self.name}: rgb must be three integers from 0 to 255, not {self.rgb!r}")
+        object.__setattr__(self, "rgb", rgb)
+
+
+@dataclass(frozen=True, slots=True)
+class OperatorState:
+    """Set E's scripted operator (the stand-in for the person at the keyboard): its stream and plan.
+
+    Attributes:
+        rng: its random stream.
+        pending: the actions it has decided to repeat next, in order.
+    """
+
+    rng: GeneratorState
+    pending: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.rng, GeneratorState):
+            raise ModelError("operator state: rng must be a GeneratorState")
+        object.__setattr__(self, "pending", tuple(check_name(a, "action") for a in self.pending))
+
+
+@dataclass(frozen=True, slots=True)
+class EnvironmentState:
+    """The simulated robot's world as a run left it, so that the run resumes exactly.
+
+    The learner sees only observations; what comes next also depends on where
+    the robot is, on its noise, on the labels its perceptor gives, on the
+    experimenter's goal assignment and, in set E, on the operator standing in
+    for a person. Floats are kept exactly (files write them
+    so that they read back to the same bits).
+
+    Attributes:
+        x, y: the robot's centre, inches.
+        angle: its heading as the physics holds it: radians, counter-clockwise
+            from ``+x`` and not wrapped (degrees modulo 360 would lose bits).
+        actuation, sensing, placing: the simulator's three noise streams.
+        reseeding: the stream that reseeds those three when the robot is placed.
+        observation: what the robot perceives now (the range reading included).
+        features: what its perceptor remembers, in order of first sight.
+        goal_scenes: the goal scenes perceived so far, by name, in the order perceived.
+        goal: the goal the run has assigned, as it was given (a goal scene's
+            name or a condition clause's text); ``None`` before it is assigned
+            or when the run has none.
+        operator: set E's scripted operator, when the run has one.
+
+    Raises:
+        ModelError: a field has the wrong type, a number is not finite, or a
+            feature or goal scene is named twice.
+    """
+
+    x: float
+    y: float
+    angle: float
+    actuation: GeneratorState
+    sensing: GeneratorState
+    placing: GeneratorState
+    reseeding: GeneratorState
+    observation: Observation
+    features: tuple[RememberedFeature, ...] = ()
+    goal_scenes: tuple[tuple[str, Observation], ...] = ()
+    goal: str | None = None
+    operator: OperatorState | None = None
+
+    def __post_init__(self) -> None:
+        x, y, angle = _floats((self.x, self.y, self.angle), 3, "environment: pose")
+        object.__setattr__(self, "x", x)
+        object.__setattr__(self, "y", y)
+        object.__setattr__(self, "angle", angle)
+        for name in ("actuation", "sensing", "placing", "reseeding"):
+            if not isinstance(getattr(self, name), GeneratorState):
+                raise ModelError(f"environment: {name} must be a GeneratorState")
+        _check_observation(self.observation, "environment.observation")
+        if self.observation is None:
+            raise ModelError("environment: observation is required")
+        object.__setattr__(self, "features", tuple(self.features))
+        object.__setattr__(self, "goal_scenes", tuple((name, obs) for name, obs in self.goal_scenes))
+        self._check_parts()
+
+    def _check_parts(self) -> None:
+        if not all(isinstance(feature, RememberedFeature) for feature in self.features):
+            raise ModelError("environment: features must be RememberedFeature s")
+        _unique([feature.name for feature in self.features], "feature")
+        for name, scene in self.goal_scenes:
+            if not isinstance(name, str) or not name:
+                raise ModelError(f"environment: a goal scene's name must be a non-empty string, not {name!r}")
+            _check_observation(scene, f"environment.goal_scenes[{name}]")
+        _unique([name for name, _ in self.goal_scenes], "goal scene")
+        if self.goal is not None and (not isinstance(self.goal, str) or not self.goal):
+            raise ModelError(f"environment: goal must be a non-empty string, not {self.goal!r}")
+        if self.operator is not None and not isinstance(self.operator, OperatorState):
+            raise ModelError("environment: operator must be an OperatorState")
+
+
+def _floats(values: object, count: int, what: str) -> tuple[float, ...]:
+    items = tuple(values) if isinstance(values, (tuple, list)) else ()
+    if len(items) != count or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in items):
+        raise ModelError(f"{what} must be {count} numbers, not {values!r}")
+    if not all(math.isfinite(v) for v in items):
+        raise ModelError(f"{what} must be finite, not {values!r}")
+    return tuple(float(v) for v in items)
+
+
+def _unique(names: list[str], what: str) -> None:
+    seen: set[str] = set()
+    for name in names:
+        if name in seen:
+            raise ModelError(f"environment: {what} {name} is named twice")
+        seen.add(name)
 
 
 def _is_int(value: object) -> bool:

@@ -20,7 +20,16 @@ from collections.abc import Sequence
 from hypothesis import strategies as st
 
 from .ast import And, Clause, Condition, Not, Or, Prediction, Value
-from .learning import COUNTED, RNG_LIMITS, LearnerState, PlanStep
+from .learning import (
+    COUNTED,
+    RNG_LIMITS,
+    EnvironmentState,
+    GeneratorState,
+    LearnerState,
+    OperatorState,
+    PlanStep,
+    RememberedFeature,
+)
 from .model import FORMAT_VERSION, Provenance, Rule, WorldModel
 from .observation import FeatureState, Observation
 from .ops import Op
@@ -36,8 +45,10 @@ __all__ = [
     "complementary_pairs",
     "condition_clauses",
     "conditions",
+    "environment_states",
     "feature_names",
     "feature_states",
+    "generator_states",
     "learner_states",
     "observations",
     "operators",
@@ -192,12 +203,63 @@ def plan_steps(draw: st.DrawFn, rule_ids: Sequence[str] = ("1",), action_pool: S
     return PlanStep(draw(actions(action_pool)), tuple(chosen), expected, tuple(sorted(uncertain)))
 
 
+def generator_states() -> st.SearchStrategy[GeneratorState]:
+    """A PCG64 stream's state, each field over its whole range (128-bit integers included)."""
+    fields = {name.removeprefix("rng_"): st.integers(0, limit - 1) for name, limit in RNG_LIMITS.items()}
+    return st.builds(GeneratorState, **fields)
+
+
+def _exact_floats() -> st.SearchStrategy[float]:
+    return st.floats(allow_nan=False, allow_infinity=False)
+
+
+@st.composite
+def environment_states(draw: st.DrawFn, action_pool: Sequence[str] = ACTIONS) -> EnvironmentState:
+    """The robot's world as a run saves it: any finite pose (floats of every magnitude), streams, memory, goal.
+
+    Remembered features are named ``OBJ1``, ``OBJ2``, ... in order, as the
+    perceptor names them; goal scenes and the goal are absent or present.
+    """
+    count = draw(st.integers(0, 3))
+    features = tuple(
+        RememberedFeature(
+            f"OBJ{index + 1}",
+            draw(st.tuples(_exact_floats(), _exact_floats(), _exact_floats())),
+            draw(st.tuples(*(st.integers(0, 255),) * 3)),
+        )
+        for index in range(count)
+    )
+    scenes = draw(st.lists(st.sampled_from(("red-blue", "green", "goal 1")), unique=True, max_size=2))
+    operator = draw(
+        st.one_of(
+            st.none(),
+            st.builds(OperatorState, generator_states(), st.lists(actions(action_pool), max_size=3).map(tuple)),
+        )
+    )
+    goal = draw(st.one_of(st.none(), st.sampled_from(scenes or ("red-blue",)), st.just("(OBJ1, >, 20000)")))
+    return EnvironmentState(
+        x=draw(_exact_floats()),
+        y=draw(_exact_floats()),
+        angle=draw(_exact_floats()),
+        actuation=draw(generator_states()),
+        sensing=draw(generator_states()),
+        placing=draw(generator_states()),
+        reseeding=draw(generator_states()),
+        observation=draw(observations()),
+        features=features,
+        goal_scenes=tuple((name, draw(observations())) for name in scenes),
+        goal=goal,
+        operator=operator,
+    )
+
+
 @st.composite
 def learner_states(draw: st.DrawFn, rule_ids: Sequence[str] = (), action_pool: Sequence[str] = ACTIONS) -> LearnerState:
     """A valid learner state whose plan and failed transitions name only ``rule_ids``.
 
     The generator's fields range over all their values (128-bit integers
-    included); the goal is absent, a scene or a condition.
+    included); the goal is absent, a scene or a condition; the environment
+    (:func:`environment_states`) is absent or present.
     """
     ids = st.lists(st.sampled_from(tuple(rule_ids)), max_size=3).map(tuple) if rule_ids else st.just(())
     goal = draw(st.sampled_from(("none", "scene", "condition")))
@@ -219,6 +281,8 @@ def learner_states(draw: st.DrawFn, rule_ids: Sequence[str] = (), action_pool: S
         failed_transitions=tuple(draw(st.lists(st.tuples(observations(), ids), max_size=2))),
         setbacks=draw(st.integers(0, 5)),
         exploring=draw(st.integers(0, 5)),
+        experience=tuple(draw(st.lists(st.tuples(observations(), actions(action_pool), observations()), max_size=2))),
+        environment=draw(st.one_of(st.none(), environment_states(action_pool))),
     )
 
 

@@ -49,7 +49,7 @@ def test_out_saves_the_same_bytes_for_the_same_seed_and_resume_goes_on(tmp_path,
     assert model.rules and model.learner is not None and model.learner.actions == 20
     capsys.readouterr()
     assert (
-        main(["learn", "--seed", "4", "--max-actions", "10", "--resume", str(first), "--out", str(second), "--json"])
+        main(["learn", "--seed", "4", "--max-actions", "30", "--resume", str(first), "--out", str(second), "--json"])
         == 0
     )
     figures = json.loads(capsys.readouterr().out.splitlines()[-1])

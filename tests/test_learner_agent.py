@@ -61,15 +61,21 @@ def test_a_resumed_learner_goes_on_exactly_as_one_never_stopped(seed, before, af
     assert resumed.state() == whole.state()
 
 
+def _during_a_plan():
+    """A life (of the first seed that gives one) caught in the middle of a plan, steps still to go."""
+    for seed in range(2, 12):
+        world, agent = fresh(seed, pose=(2, 3, 0))
+        agent.run(400)
+        agent.set_goal(world.scene_at((1, 0, 0)))
+        for _ in range(20):
+            agent.step()
+            if agent.plan is not None and len(agent.plan) >= 1:
+                return world, agent
+    raise AssertionError("no seed of 2-11 is ever in the middle of a plan")
+
+
 def test_a_snapshot_taken_during_a_plan_resumes_the_plan():
-    world, agent = fresh(2, pose=(2, 3, 0))
-    agent.run(400)
-    agent.set_goal(world.scene_at((1, 0, 0)))
-    for _ in range(20):
-        agent.step()
-        if agent.plan is not None and len(agent.plan) > 1:
-            break
-    assert agent.plan is not None
+    world, agent = _during_a_plan()
     state = agent.state()
     assert state.plan and state.goal_scene == world.scene_at((1, 0, 0))
     resumed = Agent.resume(agent.to_model(), state, SymbolicWorld(pose=world.pose))

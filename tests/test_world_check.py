@@ -22,17 +22,21 @@ WORLDS = sorted((ROOT / "worlds").glob("*.yaml"))
 BAD_WORLDS = sorted((DATA / "bad").glob("world_*"))
 
 EXPECTED = {
+    "world_alias_bomb.yaml": "26:20: aliases expand to more than 100000 nodes (an alias bomb?)",
     "world_bad_colour.yaml": "7:18: walls.east[2]: input should be less than or equal to 255",
     "world_bad_swap.yaml": "17:21: noise.swapped_actions[0]: needs two different labels of the action_sets",
     "world_colour_name.yaml": "8:10: walls.south: expected a list, not string 'green'",
     "world_duplicate_key.yaml": "11:1: duplicate key 'floor' (first at line 10)",
+    "world_empty.yaml": "1:1: the file is empty: no YAML document in it",
     "world_duplicate_label.yaml": "14:15: action_sets.two[1].label: an action set lists the label FORWARD twice",
     "world_empty_walls.yaml": "5:8: walls: missing field 'east'",
+    "world_infinite.yaml": "14:27: action_sets.two[1].turn: must be a finite number, not -inf",
     "world_goal_outside.yaml": "17:13: goals.red-blue: goal 'red-blue' puts the robot outside the box",
     "world_missing_default.yaml": "15:21: default_action_set: 'four' is not among the action_sets",
     "world_nan.yaml": "13:31: action_sets.two[0].drive: must be a finite number, not nan",
     "world_negative_size.yaml": "4:14: box.width: input should be greater than 0",
     "world_no_walls.yaml": "2:1: missing field 'walls'",
+    "world_non_utf8.yaml": "1:54: not UTF-8 text: byte 0xe9 cannot be decoded",
     "world_one_action.yaml": "13:5: action_sets.two: an action set needs at least two actions: "
     "with one there is nothing to choose",
     "world_robot_too_big.yaml": "17:11: robot.radius: a robot of radius 30.0 does not fit in the 48.0 x 48.0 box",

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 from typing import Any
 
 from sbl_rules import ModelError
@@ -89,9 +90,17 @@ def _dask_executor(address: str) -> tuple[Any, Any]:
         raise ModelError("--dask needs the 'cluster' extra: pip install 'sbl[cluster]'") from None
     try:
         client = Client(address, timeout=30)
-    except (OSError, TimeoutError) as error:
+    except (OSError, TimeoutError, ValueError) as error:
         raise ModelError(f"cannot reach the Dask scheduler at {address!r}: {error}") from None
     return client, client.get_executor()
+
+
+def _make_folder(path: str) -> None:
+    """Make the ``--out`` folder before the sweep, so that a bad one fails in a second, not after the runs."""
+    try:
+        Path(path).mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise ModelError(f"cannot make the folder {path}: {error.strerror or error}") from None
 
 
 def experiments(args: argparse.Namespace) -> int:
@@ -102,6 +111,8 @@ def experiments(args: argparse.Namespace) -> int:
     from sbl_engine.robot.worldfile import load_world
 
     world = load_world(args.world).name
+    if args.out:
+        _make_folder(args.out)
     sets = args.sets or tuple(PRESETS)
     options = {"sets": sets, "seeds": args.seeds, "world": args.world, "max_actions": args.max_actions}
     if args.dask:

@@ -4,7 +4,8 @@
 
     sbl learn --world box --preset A --seed 3 --goal-scene red-blue --goal-after 60 --max-actions 400
     sbl learn --preset E --interactive --out box.yaml
-    sbl learn --resume box.yaml --goal "(OBJ1, >, 20000)" --json
+    sbl learn --seed 3 --max-actions 400 --out box.yaml --resume box.yaml
+    sbl learn --resume box.yaml --max-actions 800 --goal "(OBJ1, >, 20000)" --json
 
 The robot starts at a random pose drawn from ``--seed`` and learns with one of
 Table 1's presets (``A``-``H``). A goal, a condition clause (``--goal``) or
@@ -16,8 +17,15 @@ Fig. 4, then a summary; ``--json`` prints instead, as the last line, one JSON
 object of the run's figures. ``--interactive`` is set E: each recommended
 action is shown on standard error and a person presses Enter to confirm it or
 types another action's label. ``--out`` saves the learned model (with the
-learner's state) atomically, as YAML, JSON or ``.sbl`` by its extension;
-``--resume`` goes on from such a model. Bad arguments exit 2 with a message.
+learner's state and the robot's world) atomically, as YAML, JSON or ``.sbl``
+by its extension, every ``--checkpoint-every`` actions (25; 0: only at the end)
+and when SIGINT (Ctrl-C) or SIGTERM arrives: the action in progress is
+finished, the model saved, one line printed (``sbl learn: interrupted at
+action N, checkpoint saved to MODEL``) and the exit status is 130 or 143.
+``--resume`` goes on from such a model exactly where it stopped: the robot is
+restored, and ``--max-actions`` and ``--goal-after`` count the whole life's
+actions, so that the same command line with ``--resume`` ends as the run
+would have ended without stopping. Bad arguments exit 2 with a message.
 """
 
 from __future__ import annotations
@@ -26,7 +34,6 @@ import argparse
 import json
 import sys
 from collections.abc import Callable
-from pathlib import Path
 
 from sbl_rules import SblError
 
@@ -37,6 +44,7 @@ __all__ = ["learn", "register"]
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     """Add ``learn`` to the ``sbl`` parser."""
+    from sbl_engine.experiments.checkpoint import DEFAULT_EVERY
     from sbl_engine.experiments.presets import PRESETS
 
     parser = subparsers.add_parser(
@@ -56,13 +64,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument(
         "--seed", type=count, default=0, metavar="N", help="seed of the pose, noise and agent (default: 0)"
     )
-    parser.add_argument("--max-actions", type=count, default=400, metavar="K", help="most actions (default: 400)")
+    parser.add_argument(
+        "--max-actions",
+        type=count,
+        default=400,
+        metavar="K",
+        help="most actions of the life, resumed ones included (default: 400)",
+    )
     goal = parser.add_mutually_exclusive_group()
     goal.add_argument("--goal", metavar="CLAUSE", help="a goal condition clause, e.g. '(OBJ1, >, 20000)'")
     goal.add_argument("--goal-scene", metavar="NAME", help="one of the world's goal scenes, e.g. red-blue")
     parser.add_argument("--goal-after", type=count, default=0, metavar="K", help="assign the goal after K actions")
     parser.add_argument("--out", metavar="MODEL", help="save the learned model (.yaml, .json or .sbl)")
-    parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model")
+    parser.add_argument(
+        "--checkpoint-every",
+        type=count,
+        metavar="N",
+        help=f"save --out every N actions (default: {DEFAULT_EVERY}; 0: only at the end and on a signal)",
+    )
+    parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model, exactly where it stopped")
     parser.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.set_defaults(handler=learn)
@@ -70,11 +90,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
 
 def learn(args: argparse.Namespace) -> int:
     """Run ``sbl learn``; returns the exit status."""
+    from sbl_engine.experiments.checkpoint import DEFAULT_EVERY, EXIT_STATUS, Checkpointer
     from sbl_engine.experiments.run import run_learning
-    from sbl_rules.io.formats import format_of, load_model, save_model
+    from sbl_rules.io.formats import load_model
 
-    if args.out is not None:
-        format_of(args.out)
+    if args.checkpoint_every is not None and args.out is None:
+        raise SblError("sbl learn: --checkpoint-every needs --out")
+    every = DEFAULT_EVERY if args.checkpoint_every is None else args.checkpoint_every
+    checkpointer = Checkpointer(args.out, every)
     resume = load_model(args.resume) if args.resume is not None else None
     goal = args.goal if args.goal is not None else args.goal_scene
     if goal is None and args.goal_after:
@@ -83,25 +106,31 @@ def learn(args: argparse.Namespace) -> int:
     from sbl_engine.reporting import ProgressPrinter
 
     on_event = None if args.json else ProgressPrinter(sys.stdout)
-    result = run_learning(
-        world=args.world,
-        preset=args.preset,
-        seed=args.seed,
-        max_actions=args.max_actions,
-        goal=goal,
-        goal_after=args.goal_after,
-        resume=resume,
-        operator=operator,
-        on_event=on_event,
-    )
-    if args.out is not None:
-        save_model(result.agent.to_model(), Path(args.out))
+    with checkpointer.catching_signals():
+        result = run_learning(
+            world=args.world,
+            preset=args.preset,
+            seed=args.seed,
+            max_actions=args.max_actions,
+            goal=goal,
+            goal_after=args.goal_after,
+            resume=resume,
+            operator=operator,
+            on_event=on_event,
+            continue_run=resume is not None,
+            checkpoint=checkpointer,
+        )
+        checkpointer.save(result.model(), result.actions)
     summary = result.summary()
     if args.json:
         print(json.dumps(summary, sort_keys=True))
     else:
         _print_summary(summary, args.out)
-    return 0
+    if checkpointer.signal is None:
+        return 0
+    saved = f"checkpoint saved to {args.out}" if args.out is not None else "nothing saved (no --out)"
+    print(f"sbl learn: interrupted at action {result.actions}, {saved}", file=sys.stderr)
+    return EXIT_STATUS[checkpointer.signal]
 
 
 def _console() -> Callable[..., str]:

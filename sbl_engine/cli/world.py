@@ -12,7 +12,8 @@ prints the observation, one line per feature (``OBJ1 (red): size=28720 x=76
 y=90``) and per sensor (``Range: 100``). Without ``--goal`` or ``--pose`` the
 robot stands at the world's start pose for ``--seed``. ``--pose X,Y,THETA``
 is one argument: inches from the west and south walls and a heading in
-degrees counter-clockwise from east. A malformed ``--pose`` is a usage error
+degrees counter-clockwise from east. A malformed ``--pose``, a negative
+``--seed`` or an ``--out`` not ending in ``.png`` is a usage error
 (exit 2); a bad world, goal or pose, or an output that cannot be written, exits 2
 with a message (located in the world file when the file is at fault). The
 simulator is imported only when the command runs, so other commands stay light.
@@ -25,7 +26,9 @@ import math
 
 from sbl_rules import SblError
 
-__all__ = ["parse_pose", "register", "show"]
+from .arguments import count
+
+__all__ = ["parse_png", "parse_pose", "register", "show"]
 
 
 def parse_pose(text: str) -> tuple[float, float, float]:
@@ -42,6 +45,17 @@ def parse_pose(text: str) -> tuple[float, float, float]:
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
         raise argparse.ArgumentTypeError(f"expected X,Y,THETA (three numbers, e.g. 10,20,45), not {text!r}")
     return values  # type: ignore[return-value]
+
+
+def parse_png(text: str) -> str:
+    """An output path ending in ``.png``: the picture is a PNG whatever the name says, so the name must say so.
+
+    Raises:
+        argparse.ArgumentTypeError: any other extension.
+    """
+    if not text.lower().endswith(".png"):
+        raise argparse.ArgumentTypeError(f"the picture is a PNG: expected a name ending in .png, not {text!r}")
+    return text
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -64,8 +78,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     place.add_argument(
         "--pose", type=parse_pose, metavar="X,Y,THETA", help="stand here: inches from west and south, heading degrees"
     )
-    show_parser.add_argument("--seed", type=int, default=0, help="seed of the start pose and the noise (default: 0)")
-    show_parser.add_argument("--out", "-o", required=True, metavar="FILE.png", help="where to write the picture")
+    show_parser.add_argument(
+        "--seed", type=count, default=0, metavar="N", help="seed of the start pose and the noise (default: 0)"
+    )
+    show_parser.add_argument(
+        "--out", "-o", type=parse_png, required=True, metavar="FILE.png", help="where to write the picture"
+    )
     show_parser.set_defaults(handler=show)
 
 

@@ -7,13 +7,21 @@ a condition clause or one of the world's goal scenes — is assigned after
 ``goal_after`` actions (runtime goal assignment, section VII.A); the run stops
 when it is reached or at ``max_actions``. Everything is drawn from the seed, so
 a run is the same for the same arguments.
+
+A run can be checkpointed and continued (``continue_run=True``, as
+``sbl learn --resume`` does): :meth:`RunResult.model` saves the robot's world
+with the learner (:class:`~sbl_rules.learning.EnvironmentState`), a
+``checkpoint`` hook is offered that model after every action and may stop the
+run, and a continued run restores the robot and counts ``max_actions`` and
+``goal_after`` over the whole life, so that it ends exactly where the run
+would have ended had it never stopped (see ``docs/checkpoints.md``).
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import partial
 from typing import Any
 
@@ -24,17 +32,20 @@ from sbl_engine.learner.acting import ActionContext
 from sbl_engine.learner.surprise import Significance
 from sbl_engine.planning.goals import GoalScene
 from sbl_engine.robot import RobotEnvironment
-from sbl_engine.robot.adapter import RANGE_SENSOR
+from sbl_engine.robot.adapter import RANGE_SENSOR, generator_state, numpy_state
 from sbl_engine.robot.goals import sees_goal
 from sbl_engine.robot.worldfile import WorldFile
 from sbl_rules import Clause, ModelError, Observation, WorldModel
+from sbl_rules.learning import EnvironmentState, OperatorState
 from sbl_rules.notation.parser import parse_condition
 
 from .presets import Preset
 from .presets import preset as find_preset
 
 __all__ = [
+    "CheckpointHook",
     "RunResult",
+    "ScriptedOperator",
     "VisionOnly",
     "environment_for",
     "robot_significance",
@@ -43,6 +54,10 @@ __all__ = [
 ]
 
 EventSink = Callable[[Event], None]
+
+CheckpointHook = Callable[[int, Callable[[], WorldModel]], bool]
+"""Offered, after every action, the life's action count and a function that builds the model to save
+(rules, learner state and the robot's world, as :meth:`RunResult.model`); returning ``True`` stops the run."""
 
 
 class VisionOnly:
@@ -90,6 +105,14 @@ class VisionOnly:
         current = self.observe() if observation is None else observation
         return sees_goal(current, self.goal_observation(name), self.robot.world.goal_tolerance)
 
+    def state(self) -> EnvironmentState:
+        """The wrapped robot's whole state (:meth:`RobotEnvironment.state`), its range reading included."""
+        return self.robot.state()
+
+    def restore(self, state: EnvironmentState) -> None:
+        """Restore the wrapped robot (:meth:`RobotEnvironment.restore`)."""
+        self.robot.restore(state)
+
 
 def _without_range(observation: Observation) -> Observation:
     sensors = {name: value for name, value in observation.sensors.items() if name != RANGE_SENSOR}
@@ -115,27 +138,43 @@ def robot_significance(robot: Robot) -> Significance:
     return Significance(size=0.0, position=float(settings.position_quantum), sensor=0.0)
 
 
-def scripted_operator(seed: int) -> Operator:
+class ScriptedOperator:
     """The stand-in for set E's human: each action chosen at random and repeated two or three times.
 
     It follows the agent's plan when there is one (a person watching the robot
     would let it go to its goal) and otherwise picks an action, uniformly, and
     repeats it two or three times, as the paper's operator did to test a new
-    rule at once.
+    rule at once. Its stream and the actions it means to repeat save and
+    restore exactly (:meth:`state`, :meth:`restore`).
     """
-    rng = np.random.Generator(np.random.PCG64(seed + 7919))
-    pending: list[str] = []
 
-    def operator(recommended: str, context: ActionContext) -> str:
+    def __init__(self, seed: int) -> None:
+        self._rng = np.random.Generator(np.random.PCG64(seed + 7919))
+        self._pending: list[str] = []
+
+    def __call__(self, recommended: str, context: ActionContext) -> str:
+        """The action to perform instead of (or as) ``recommended``."""
         if context.source == "plan":
-            pending.clear()
+            self._pending.clear()
             return recommended
-        if not pending:
-            action = context.actions[int(rng.integers(len(context.actions)))]
-            pending.extend([action] * int(rng.integers(2, 4)))
-        return pending.pop(0)
+        if not self._pending:
+            action = context.actions[int(self._rng.integers(len(context.actions)))]
+            self._pending.extend([action] * int(self._rng.integers(2, 4)))
+        return self._pending.pop(0)
 
-    return operator
+    def state(self) -> OperatorState:
+        """Its stream and pending actions as plain data."""
+        return OperatorState(generator_state(self._rng.bit_generator.state), tuple(self._pending))
+
+    def restore(self, state: OperatorState) -> None:
+        """Go on exactly from ``state``."""
+        self._rng.bit_generator.state = numpy_state(state.rng)
+        self._pending = list(state.pending)
+
+
+def scripted_operator(seed: int) -> ScriptedOperator:
+    """Set E's scripted stand-in for a person, seeded from ``seed`` (:class:`ScriptedOperator`)."""
+    return ScriptedOperator(seed)
 
 
 @dataclass(frozen=True, slots=True)
@@ -157,6 +196,8 @@ class RunResult:
         seconds: wall-clock time of the run.
         surprises_by_third: surprises in each third of the actions performed.
         agent: the agent, with its model (``agent.to_model()``).
+        environment: the robot's world as the run left it (see :meth:`model`).
+        interrupted: whether the ``checkpoint`` hook stopped the run.
     """
 
     preset: str
@@ -173,6 +214,15 @@ class RunResult:
     seconds: float
     surprises_by_third: tuple[int, int, int]
     agent: Agent = field(repr=False, compare=False)
+    environment: EnvironmentState | None = field(default=None, repr=False, compare=False)
+    interrupted: bool = False
+
+    def model(self) -> WorldModel:
+        """The model to save: ``agent.to_model()`` with the robot's world in its learner state.
+
+        ``run_learning(..., resume=model, continue_run=True)`` goes on from it exactly.
+        """
+        return _with_environment(self.agent.to_model(), self.environment)
 
     def summary(self) -> dict[str, object]:
         """The result as plain JSON data (without the agent)."""
@@ -216,6 +266,9 @@ def run_learning(
     resume: WorldModel | None = None,
     operator: Operator | None = None,
     on_event: EventSink | None = None,
+    *,
+    continue_run: bool = False,
+    checkpoint: CheckpointHook | None = None,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -228,23 +281,39 @@ def run_learning(
         goal_after: the goal is assigned after this many actions.
         resume: a model to go on from: its rules, and its learner state when it carries one
             (``WorldModel.learner``; the agent then resumes its counters, random stream and goal).
-            The robot is put at the seed's pose all the same, and the agent re-reads what it sees,
-            as after being moved by hand.
+            Unless the run is continued, the robot is put at the seed's pose all the same, and the
+            agent re-reads what it sees, as after being moved by hand.
         operator: who confirms or overrides each action; set E's scripted stand-in when the
             preset's selection is ``human`` and none is given.
         on_event: called with every event, as it happens.
+        continue_run: go on with the run that saved ``resume`` (``sbl learn --resume``): the robot's
+            world is restored when the learner state carries it (``environment``, as
+            :meth:`RunResult.model` saves it), and ``max_actions`` and ``goal_after`` count the
+            life's actions, the resumed ones included. The goal is then assigned when the life
+            reaches ``goal_after`` actions (at once when it is past them), unless the saved run
+            had assigned that very goal already; if the agent no longer pursues it, it was
+            reached and the run is over: nothing more is done. So a run resumed from any of its
+            checkpoints with the same arguments ends exactly as it would have without stopping.
+        checkpoint: offered the model after every action (:data:`CheckpointHook`); returning
+            ``True`` stops the run there (``RunResult.interrupted``).
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
+        RobotError: the saved pose does not fit in this world's box.
     """
     chosen = preset if isinstance(preset, Preset) else _preset(preset)
     if max_actions < 0 or goal_after < 0:
         raise ModelError("max_actions and goal_after must not be negative")
     start = time.perf_counter()
     robot = environment_for(world, chosen, seed)
+    saved = resume.learner.environment if continue_run and resume is not None and resume.learner else None
+    if saved is not None:
+        robot.restore(saved)
     target, scene = _goal(robot, goal)
     if operator is None and chosen.selection == "human":
         operator = scripted_operator(seed)
+        if saved is not None and saved.operator is not None:
+            operator.restore(saved.operator)
     settings: dict[str, object] = {
         "exploration": "random" if chosen.selection == "random" else "biased",
         "operator": operator,
@@ -254,10 +323,43 @@ def run_learning(
         settings["matcher"] = partial(_sees, robot)
     if resume is not None and resume.learner is not None:
         agent = Agent.resume(resume, None, robot, **settings)
-        agent.observe()
+        if saved is None:
+            agent.observe()
     else:
         agent = Agent(robot, seed=seed, priority=chosen.priority, model=resume, world=robot.world.name, **settings)  # type: ignore[arg-type]
-    return _live(agent, chosen, seed, robot, max_actions, target, goal_after, on_event, start)
+    text = scene if scene is not None else (str(target) if target is not None else None)
+    run = _Run(chosen, seed, robot, operator, target, text, goal_after, max_actions)
+    run.assigned = saved is not None and text is not None and saved.goal == text
+    first = agent.counters.actions if continue_run else 0
+    if run.assigned and agent.goal is None:
+        first = max_actions
+    return _live(agent, run, first, on_event, checkpoint, start)
+
+
+@dataclass(slots=True)
+class _Run:
+    """What a run was asked to do, beside its agent, and whether its goal is assigned yet."""
+
+    chosen: Preset
+    seed: int
+    robot: Robot
+    operator: Operator | None
+    goal: GoalScene | Clause | None
+    goal_text: str | None
+    goal_after: int
+    max_actions: int
+    assigned: bool = False
+
+    def environment(self) -> EnvironmentState:
+        """The robot's world now, with the goal assigned and set E's scripted operator."""
+        operator = self.operator.state() if isinstance(self.operator, ScriptedOperator) else None
+        return replace(self.robot.state(), goal=self.goal_text if self.assigned else None, operator=operator)
+
+
+def _with_environment(model: WorldModel, environment: EnvironmentState | None) -> WorldModel:
+    if environment is None or model.learner is None:
+        return model
+    return replace(model, learner=replace(model.learner, environment=environment))
 
 
 def _preset(name: str) -> Preset:
@@ -272,15 +374,7 @@ def _sees(robot: Robot, observation: Observation, scene: Observation) -> bool:
 
 
 def _live(
-    agent: Agent,
-    chosen: Preset,
-    seed: int,
-    robot: Robot,
-    max_actions: int,
-    goal: GoalScene | Clause | None,
-    goal_after: int,
-    on_event: EventSink | None,
-    start: float,
+    agent: Agent, run: _Run, first: int, on_event: EventSink | None, checkpoint: CheckpointHook | None, start: float
 ) -> RunResult:
     surprised: list[int] = []
     plan_lengths: list[int] = []
@@ -288,9 +382,11 @@ def _live(
     agent.subscribe(lambda event: reached.append(event) if isinstance(event, GoalReached) else None)
     if on_event is not None:
         agent.subscribe(on_event)
-    for done in range(max_actions):
-        if goal is not None and done == goal_after:
-            agent.set_goal(goal)
+    interrupted = False
+    for done in range(first, run.max_actions):
+        if run.goal is not None and not run.assigned and done >= run.goal_after:
+            agent.set_goal(run.goal)
+            run.assigned = True
             if reached:
                 break
         events = agent.step()
@@ -298,13 +394,29 @@ def _live(
         plan_lengths.extend(len(event.plan.steps) for event in events if isinstance(event, PlanFound))
         if reached:
             break
+        if checkpoint is not None and checkpoint(
+            agent.counters.actions, lambda: _with_environment(agent.to_model(), run.environment())
+        ):
+            interrupted = True
+            break
+    return _result(agent, run, surprised, plan_lengths, reached, interrupted, start)
+
+
+def _result(
+    agent: Agent,
+    run: _Run,
+    surprised: list[int],
+    plan_lengths: list[int],
+    reached: list[GoalReached],
+    interrupted: bool,
+    start: float,
+) -> RunResult:
     last = reached[-1] if reached else None
     counters = agent.counters
-    thirds = _thirds(surprised)
     return RunResult(
-        preset=chosen.name,
-        seed=seed,
-        world=robot.world.name,
+        preset=run.chosen.name,
+        seed=run.seed,
+        world=run.robot.world.name,
         actions=counters.actions,
         predictions=counters.predictions,
         surprises=counters.surprises,
@@ -312,10 +424,12 @@ def _live(
         goal_reached=last is not None,
         reached_by_plan=last is not None and last.by_plan,
         plan_length=plan_lengths[-1] if last is not None and last.by_plan and plan_lengths else None,
-        goal_at=agent.counters.actions if last is not None else None,
+        goal_at=counters.actions if last is not None else None,
         seconds=time.perf_counter() - start,
-        surprises_by_third=thirds,
+        surprises_by_third=_thirds(surprised),
         agent=agent,
+        environment=run.environment(),
+        interrupted=interrupted,
     )
 
 

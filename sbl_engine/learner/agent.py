@@ -41,11 +41,15 @@ from ..planning.planner import DEFAULT_SETTINGS, Plan, PlannerSettings, PlanStep
 from .acting import EXPLORATION, ActionContext, Operator, Pending, consult, explore
 from .cycle import Learner
 from .events import ActionChosen, Event, GoalReached, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Source, Surprise
+from .evidence import Experience
 from .memory import RuleMemory
 from .state import COUNTED, Counters, LearnerState, generator, generator_fields
 from .surprise import EXACT, Significance
 
-__all__ = ["FAILED_TRANSITIONS", "Agent", "Subscriber"]
+__all__ = ["FAILED_TRANSITIONS", "REASONS", "Agent", "Subscriber"]
+
+REASONS = ("evidence", "first")
+"""How splitting and refinement may choose their reason (:mod:`.evidence`)."""
 
 FAILED_TRANSITIONS = 64
 """How many plan steps that diverged the agent remembers, to plan around them (the oldest go first)."""
@@ -74,6 +78,9 @@ class Agent:
         patience: how many plans in a row may fail before the agent explores instead.
         detour: how many exploratory actions it then takes before planning again.
         significance: the smallest differences surprise analysis notices (none by default).
+        reasons: how splitting and refinement choose their reason: ``"evidence"`` (default), the one
+            the last :data:`~.evidence.CAPACITY` instances support best, or ``"first"``, the paper's
+            first in priority order (:mod:`.evidence`).
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -99,9 +106,12 @@ class Agent:
         patience: int = 3,
         detour: int = 3,
         significance: Significance = EXACT,
+        reasons: str = "evidence",
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
+        if reasons not in REASONS:
+            raise ModelError(f"unknown reasons {reasons!r}: expected one of {list(REASONS)}")
         self._env = environment
         self._actions = check_actions(environment)
         rules = model.rules if model is not None else ()
@@ -115,6 +125,7 @@ class Agent:
             verify=verify,
             semantic_duplicates=semantic_duplicates,
             significance=significance,
+            experience=Experience() if reasons == "evidence" else None,
         )
         self._exploration, self._operator = exploration, operator
         self._matcher: SceneMatcher = matcher if matcher is not None else ToleranceMatcher()
@@ -154,7 +165,7 @@ class Agent:
         environment=world)``. The environment (required) must be restored to the
         pose it had; ``settings`` are the keyword arguments of the constructor
         that are not saved (exploration, operator, verify, matcher, planner,
-        semantic_duplicates, patience, detour, significance).
+        semantic_duplicates, patience, detour, significance, reasons).
 
         Raises:
             ModelError: no state is given and the model carries none.
@@ -188,6 +199,8 @@ class Agent:
             self._plan_failed = (state.plan_failed_model, state.plan_failed_at)
         self._failed = [(obs, tuple(ids)) for obs, ids in state.failed_transitions]
         self._setbacks, self._exploring = state.setbacks, state.exploring
+        if self._learner.experience is not None:
+            self._learner.experience = Experience(state.experience)
 
     @property
     def actions(self) -> tuple[str, ...]:
@@ -424,6 +437,7 @@ class Agent:
             failed_transitions=tuple(self._failed),
             setbacks=self._setbacks,
             exploring=self._exploring,
+            experience=tuple(self._learner.experience) if self._learner.experience is not None else (),
         )
 
 

@@ -19,16 +19,16 @@ the rule's last success.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 from sbl_engine.logic import create_rule
 from sbl_engine.semantics import is_present
 from sbl_rules import Condition, Observation, Rule
 from sbl_rules.ops import Op
 
-from .surprise import EXACT, Significance, change
+from .surprise import EXACT, Significance, change, changes
 
-__all__ = ["create", "prerequisite"]
+__all__ = ["candidates", "create", "prerequisite"]
 
 
 def prerequisite(feature: str, before: Observation) -> Condition:
@@ -49,3 +49,22 @@ def create(
     if p1 is None:
         return None
     return create_rule(rule_id, prerequisite(p1.feature, before), action, p1, (before, after))
+
+
+def candidates(
+    rule_id: str,
+    before: Observation,
+    action: str,
+    after: Observation,
+    priority: Sequence[Op],
+    significance: Significance = EXACT,
+) -> Iterator[Rule]:
+    """Eq. 4 for every change of the instance, most significant first.
+
+    Creation takes the first that is new to the model: when a rule flagged for
+    exploration forces creation (section VII.I), the most significant change
+    is often the one that rule already predicts, and exploring "further" means
+    recording the next change instead.
+    """
+    for p1 in changes(before, after, priority, significance):
+        yield create_rule(rule_id, prerequisite(p1.feature, before), action, p1, (before, after))

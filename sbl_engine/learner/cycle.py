@@ -26,7 +26,7 @@ from sbl_rules import Clause, Observation, Rule
 from sbl_rules.ops import Op
 
 from .abstraction import abstract_pair
-from .creation import create
+from .creation import candidates
 from .events import (
     Event,
     NoChange,
@@ -38,6 +38,7 @@ from .events import (
     Surprise,
     SurpriseUnexplained,
 )
+from .evidence import Experience
 from .memory import Equivalence, RuleMemory
 from .refinement import refine_on_surprise
 from .splitting import split_on_surprise
@@ -67,6 +68,9 @@ class Learner:
             same features by the prover's equivalence (after the comparison of normalised
             clauses, which is always made).
         significance: the smallest differences surprise analysis notices.
+        experience: the recent instances that choose among reasons (:mod:`.evidence`); ``None``
+            chooses as the paper does, the first reason in priority order. Each cycle records
+            its instance in it.
     """
 
     def __init__(
@@ -78,8 +82,10 @@ class Learner:
         verify: bool = False,
         semantic_duplicates: bool = True,
         significance: Significance = EXACT,
+        experience: Experience | None = None,
     ) -> None:
         self.memory = memory
+        self.experience = experience
         self.priority = tuple(priority)
         self.next_rule_id = next_rule_id
         self.verify = verify
@@ -112,6 +118,8 @@ class Learner:
             events.extend(self._maintain(step, rule, before, after))
         if not selected or any(rule.explore for rule in selected):
             events.extend(self._create(step, before, action, after, _told(selected)))
+        if self.experience is not None:
+            self.experience.record(before, action, after)
         return CycleOutcome(tuple(events), surprised)
 
     def _new_id(self) -> str:
@@ -130,17 +138,18 @@ class Learner:
     def _create(
         self, step: int, before: Observation, action: str, after: Observation, told: frozenset[str] = frozenset()
     ) -> list[Event]:
-        rule = create(self._peek_id(), before, action, after, self.priority, self.significance)
-        if rule is None:
-            return [NoChange(step, action)]
-        if rule.predictions.features() & told:
-            return []
-        if self.memory.descendant_of(rule) is not None or self._duplicate(rule, before, after):
-            return []
-        self._new_id()
-        self.memory.add(rule)
-        self.counts["created"] += 1
-        return [RuleCreated(step, rule)]
+        found = False
+        for rule in candidates(self._peek_id(), before, action, after, self.priority, self.significance):
+            found = True
+            if rule.predictions.features() & told:
+                continue
+            if self.memory.descendant_of(rule) is not None or self._duplicate(rule, before, after):
+                continue
+            self._new_id()
+            self.memory.add(rule)
+            self.counts["created"] += 1
+            return [RuleCreated(step, rule)]
+        return [] if found else [NoChange(step, action)]
 
     def _duplicate(self, rule: Rule, before: Observation, after: Observation) -> bool:
         equivalent = _prover_equivalence(_sensors(before, after)) if self.semantic_duplicates else None
@@ -156,7 +165,9 @@ class Learner:
         return self._refine(step, rule, complement, before, after)
 
     def _split(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
-        result = split_on_surprise(rule, before, after, self.priority, self._peek_id(), self.significance)
+        result = split_on_surprise(
+            rule, before, after, self.priority, self._peek_id(), self.significance, self.experience
+        )
         if result is None:
             self.counts["unexplained"] += 1
             return [SurpriseUnexplained(step, rule.id)]
@@ -172,7 +183,9 @@ class Learner:
     def _refine(
         self, step: int, failed: Rule, complement: Rule, before: Observation, after: Observation
     ) -> list[Event]:
-        result = refine_on_surprise(failed, complement, before, after, self.priority, self.significance)
+        result = refine_on_surprise(
+            failed, complement, before, after, self.priority, self.significance, self.experience
+        )
         if result is None:
             self.counts["unexplained"] += 1
             return [SurpriseUnexplained(step, failed.id)]

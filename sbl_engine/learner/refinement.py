@@ -16,7 +16,8 @@ from sbl_engine.logic import refine
 from sbl_rules import Condition, ModelError, Observation, Rule
 from sbl_rules.ops import Op
 
-from .surprise import EXACT, Significance, reason
+from .evidence import Experience, supported_reason
+from .surprise import EXACT, Significance
 
 __all__ = ["RefineResult", "refine_on_surprise"]
 
@@ -37,8 +38,12 @@ def refine_on_surprise(
     after: Observation,
     priority: Sequence[Op],
     significance: Significance = EXACT,
+    experience: Experience | None = None,
 ) -> RefineResult | None:
     """Refine the pair after ``failed``'s predictions failed on (``before``, ``after``).
+
+    With ``experience`` the reason ``C3`` is the one it supports best
+    (:func:`~.evidence.supported_reason`), else the paper's first in priority order.
 
     ``None`` when the failed rule has no last success, the observations do not
     differ, or the pair's conditions are not of the split shape ``C1 ∧ D`` /
@@ -46,7 +51,7 @@ def refine_on_surprise(
     """
     if failed.before_past is None:
         return None
-    c3 = reason(failed.before_past, before, priority, significance)
+    c3 = supported_reason(failed, failed.before_past, before, priority, significance, experience)
     if c3 is None:
         return None
     try:

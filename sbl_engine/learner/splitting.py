@@ -20,7 +20,8 @@ from sbl_engine.logic import split
 from sbl_rules import And, Clause, Condition, Observation, Rule
 from sbl_rules.ops import Op
 
-from .surprise import EXACT, Significance, outcome, reason
+from .evidence import Experience, supported_reason
+from .surprise import EXACT, Significance, outcome
 
 __all__ = ["SplitResult", "new_predictions", "split_on_surprise"]
 
@@ -57,15 +58,18 @@ def split_on_surprise(
     priority: Sequence[Op],
     complement_id: str,
     significance: Significance = EXACT,
+    experience: Experience | None = None,
 ) -> SplitResult | None:
     """Split ``rule`` after its predictions failed on (``before``, ``after``).
 
+    With ``experience`` the reason is the one it supports best
+    (:func:`~.evidence.supported_reason`), else the paper's first in priority order.
     ``None`` when the rule has no last success to compare with, or the two
     "before" observations do not differ: the surprise cannot be explained.
     """
     if rule.before_past is None:
         return None
-    c2 = reason(rule.before_past, before, priority, significance)
+    c2 = supported_reason(rule, rule.before_past, before, priority, significance, experience)
     if c2 is None:
         return None
     p2 = new_predictions(c2, rule, before, after, priority, significance)

@@ -35,8 +35,9 @@ Condition('WhiteFloor', '%', 0)
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
+from itertools import pairwise
 
 from sbl_engine.semantics import attribute, condition_holds, is_present, prediction_holds
 from sbl_rules import DEFAULT_PRIORITY, Condition, Observation, Prediction
@@ -47,8 +48,10 @@ __all__ = [
     "DEFAULT_PRIORITY",
     "EXACT",
     "Significance",
+    "candidate_reasons",
     "change",
     "changed",
+    "changes",
     "extended_priority",
     "feature_order",
     "outcome",
@@ -156,6 +159,17 @@ def _noticeable(op: Op, name: str, first: Observation, second: Observation, sign
     return significance.noticeable(op.family, first_value, second_value, _is_sensor(name, first, second))
 
 
+def changes(
+    before: Observation, after: Observation, priority: Sequence[Op], significance: Significance = EXACT
+) -> Iterator[Prediction]:
+    """Every change from ``before`` to ``after`` as a prediction, most significant first (priority-major)."""
+    names = feature_order(before, after)
+    for op in priority:
+        for name in names:
+            if changed(op, name, before, after, significance):
+                yield Prediction(name, op)
+
+
 def change(
     before: Observation, after: Observation, priority: Sequence[Op], significance: Significance = EXACT
 ) -> Prediction | None:
@@ -164,12 +178,7 @@ def change(
     ``None`` means nothing changed that the operators can see: "if no changes
     exist, then a new rule cannot be generated" (section VI.C).
     """
-    names = feature_order(before, after)
-    for op in priority:
-        for name in names:
-            if changed(op, name, before, after, significance):
-                return Prediction(name, op)
-    return None
+    return next(changes(before, after, priority, significance), None)
 
 
 def outcome(
@@ -241,27 +250,52 @@ def reason(
     observations do not differ in any way the operators can see (the surprise
     cannot be explained).
     """
+    return next(candidate_reasons(past, current, priority, significance), None)
+
+
+def candidate_reasons(
+    past: Observation,
+    current: Observation,
+    priority: Sequence[Op],
+    significance: Significance = EXACT,
+    seen: Sequence[Observation] = (),
+) -> Iterator[Condition]:
+    """Every condition true of ``past`` and false of ``current``, most significant first.
+
+    Operators in :func:`extended_priority` order, features in
+    :func:`feature_order`; a relation is tried with the :func:`threshold`
+    value first, then with the midpoints between the values the ``seen``
+    observations give the attribute strictly between the two, nearest first.
+    The first is :func:`reason`.
+    """
     names = feature_order(past, current)
     for op in extended_priority(priority):
         for name in names:
-            candidate = _distinguishing(op, name, past, current, significance)
-            if candidate is not None:
-                return candidate
-    return None
+            if op.is_presence:
+                candidate = Condition(name, op)
+                if condition_holds(candidate, past) and not condition_holds(candidate, current):
+                    yield candidate
+                continue
+            if not _comparable(op, name, past, current) or not _noticeable(op, name, past, current, significance):
+                continue
+            yield from _thresholds(op, name, past, current, seen)
 
 
-def _distinguishing(
-    op: Op, name: str, past: Observation, current: Observation, significance: Significance
-) -> Condition | None:
-    if op.is_presence:
-        candidate = Condition(name, op)
-    else:
-        if not _comparable(op, name, past, current) or not _noticeable(op, name, past, current, significance):
-            return None
-        value = threshold(op.relation, attribute(name, op.family, past), attribute(name, op.family, current))  # type: ignore[arg-type]
-        if value is None:
-            return None
+def _thresholds(
+    op: Op, name: str, past: Observation, current: Observation, seen: Sequence[Observation]
+) -> Iterator[Condition]:
+    first, second = attribute(name, op.family, past), attribute(name, op.family, current)
+    middle = threshold(op.relation, first, second)  # type: ignore[arg-type]
+    if middle is None:
+        return
+    values: list[Value] = [middle]
+    if seen and op.relation in ("<", "<=", ">", ">="):
+        low, high = min(first, second), max(first, second)
+        known = {attribute(name, op.family, obs) for obs in seen if obs.feature(name) is not None}
+        inside = sorted(v for v in known | {low, high} if low <= v <= high)
+        cuts = {threshold(">", upper, lower) for lower, upper in pairwise(inside)} - {None, middle}
+        values.extend(sorted(cuts, key=lambda v: (abs(v - middle), v)))  # type: ignore[operator]
+    for value in values:
         candidate = Condition(name, op, value)
-    if condition_holds(candidate, past) and not condition_holds(candidate, current):
-        return candidate
-    return None
+        if condition_holds(candidate, past) and not condition_holds(candidate, current):
+            yield candidate

@@ -7,7 +7,12 @@ baseline drive the very same simulation. It adds only perception: a stateful
 range reading into an :class:`~sbl_rules.Observation` with features
 ``OBJ1``, ``OBJ2``, ... and the scalar sensor ``Range`` (counts of 0.1 inch
 in ``box``). The learner sees the labels and the observations, nothing else;
-``pose`` and the goal helpers are for tooling.
+``pose``, the goal helpers and the changes of the world (:meth:`RobotEnvironment.place`,
+:meth:`~RobotEnvironment.set_lighting`, :meth:`~RobotEnvironment.repaint`) are for
+tooling and experiments. :meth:`RobotEnvironment.state`
+and :meth:`RobotEnvironment.restore` save and restore the whole robot exactly
+(pose, random streams, the perceptor's memory, the goal scenes) as plain data,
+an :class:`~sbl_rules.learning.EnvironmentState`.
 
 >>> env = RobotEnvironment("box", seed=3)
 >>> env.actions
@@ -18,20 +23,24 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from sbl_rules import Observation
+from sbl_rules.learning import EnvironmentState, GeneratorState, RememberedFeature
 
 from .errors import RobotError
 from .geometry import Pose
 from .goals import sees_goal
 from .gym_env import BoxWorldEnv
-from .perceptor import Perceptor
+from .perceptor import Perceptor, Prototype, colour_alias
+from .simulator import SimulatorState
 from .worldfile import WorldFile
 
-__all__ = ["RANGE_SENSOR", "RobotEnvironment"]
+__all__ = ["RANGE_SENSOR", "RobotEnvironment", "generator_state", "numpy_state"]
 
 RANGE_SENSOR = "Range"
 """The name of the range reading among an observation's sensors."""
@@ -105,6 +114,30 @@ class RobotEnvironment:
         self._observation = None
         return self.pose
 
+    def set_lighting(self, factor: float) -> None:
+        """Light the box at ``factor`` times the world file's brightness, from the next frame on.
+
+        The goal scenes perceived so far are kept: a scene given in one light
+        is still the goal in another, and recognising it is the robot's task.
+
+        Raises:
+            RobotError: ``factor`` is negative or not finite.
+        """
+        self.env.simulator.set_lighting(factor)
+
+    def repaint(self, surface: str, rgb: tuple[int, int, int]) -> None:
+        """Paint ``surface`` (a wall's side or ``"floor"``) ``rgb``, from the next frame on.
+
+        The goal scenes perceived so far are forgotten, since they showed the
+        old paint and no longer exist: the next :meth:`goal_observation`
+        perceives the scene at its pose as it looks now.
+
+        Raises:
+            RobotError: no such surface, or not an RGB colour.
+        """
+        self.env.simulator.repaint(surface, rgb)
+        self._goals.clear()
+
     @property
     def goal_names(self) -> tuple[str, ...]:
         """The world's goal scenes, by name."""
@@ -144,5 +177,74 @@ class RobotEnvironment:
         current = self.observe() if observation is None else observation
         return sees_goal(current, self.goal_observation(name), self.world.goal_tolerance)
 
+    def state(self) -> EnvironmentState:
+        """The whole robot as plain data: exact pose, random streams, perceptor memory, current observation.
+
+        The current frame is perceived first if it has not been yet. The
+        goal scenes perceived so far are kept (a scene's labels depend on what
+        the perceptor remembered when it saw it); ``goal`` and ``operator``
+        are left for the run to fill in.
+        """
+        observation = self.observe()
+        sim = self.env.simulator.state()
+        return EnvironmentState(
+            x=sim.x,
+            y=sim.y,
+            angle=sim.angle,
+            actuation=generator_state(sim.actuation),
+            sensing=generator_state(sim.sensing),
+            placing=generator_state(sim.placing),
+            reseeding=generator_state(self.env.np_random.bit_generator.state),
+            observation=observation,
+            features=tuple(RememberedFeature(p.name, p.vector, p.rgb) for p in self.perceptor.memory),
+            goal_scenes=tuple(self._goals.items()),
+        )
+
+    def restore(self, state: EnvironmentState) -> None:
+        """Put the robot back exactly as :meth:`state` found it; it goes on as if never stopped.
+
+        The Gymnasium layer's last frame is not saved: :meth:`observe` gives
+        the saved observation until the next action renders a new frame.
+
+        Raises:
+            RobotError: the pose puts the robot outside this world's box.
+        """
+        self.env.simulator.restore(
+            SimulatorState(
+                state.x,
+                state.y,
+                state.angle,
+                numpy_state(state.actuation),
+                numpy_state(state.sensing),
+                numpy_state(state.placing),
+            )
+        )
+        self.env.np_random.bit_generator.state = numpy_state(state.reseeding)
+        self.perceptor.restore(tuple(Prototype(f.name, f.colour, f.rgb, colour_alias(f.rgb)) for f in state.features))
+        self._observation = state.observation
+        self._goals = dict(state.goal_scenes)
+
     def _perceive(self, image: np.ndarray, reading: int) -> Observation:
         return self.perceptor.perceive(image, {RANGE_SENSOR: reading})
+
+
+def generator_state(state: Mapping[str, Any]) -> GeneratorState:
+    """A PCG64 ``bit_generator.state`` mapping as plain integers.
+
+    Raises:
+        RobotError: the stream is not PCG64.
+    """
+    if state.get("bit_generator") != "PCG64":
+        raise RobotError(f"the robot's random streams must be PCG64, not {state.get('bit_generator')}")
+    inner = state["state"]
+    return GeneratorState(int(inner["state"]), int(inner["inc"]), int(state["has_uint32"]), int(state["uinteger"]))
+
+
+def numpy_state(state: GeneratorState) -> dict[str, Any]:
+    """The PCG64 ``bit_generator.state`` mapping of ``state``."""
+    return {
+        "bit_generator": "PCG64",
+        "state": {"state": state.state, "inc": state.inc},
+        "has_uint32": state.has_uint32,
+        "uinteger": state.uinteger,
+    }

@@ -26,10 +26,14 @@ import math
 
 import numpy as np
 
-from .geometry import WALL_NORMALS, BoxBounds, Pose, cast_rays, sensor_origin
+from .errors import RobotError
+from .geometry import WALL_NORMALS, WALLS, BoxBounds, Pose, cast_rays, sensor_origin
 from .worldfile import WorldFile
 
-__all__ = ["Camera"]
+__all__ = ["SURFACES", "Camera"]
+
+SURFACES: tuple[str, ...] = (*WALLS, "floor")
+"""The surfaces :meth:`Camera.repaint` can repaint: the four walls by side, and the floor."""
 
 
 class Camera:
@@ -79,6 +83,28 @@ class Camera:
         shade = np.concatenate([light.ambient + light.diffuse * lambert, [floor, 1.0]])
         return palette, shade.astype(np.float32)
 
+    def repaint(self, surface: str, rgb: tuple[int, int, int]) -> None:
+        """Give ``surface`` (a wall's side or ``"floor"``) the colour ``rgb`` from the next frame on.
+
+        For the experiments in which the world changes (:mod:`sbl_engine.experiments.changes`); the
+        world file keeps the colours it gave.
+
+        Raises:
+            RobotError: no such surface, or a channel outside 0-255.
+        """
+        if surface not in SURFACES:
+            raise RobotError(f"cannot repaint {surface!r}: the surfaces are {', '.join(SURFACES)}")
+        if len(rgb) != 3 or not all(isinstance(c, int) and 0 <= c <= 255 for c in rgb):
+            raise RobotError(f"a colour is three integers from 0 to 255, not {rgb!r}")
+        self._palette[SURFACES.index(surface)] = np.asarray(rgb, dtype=np.float32)
+
+    def colour(self, surface: str) -> tuple[int, int, int]:
+        """The colour ``surface`` is painted now (the world file's unless :meth:`repaint` changed it)."""
+        if surface not in SURFACES:
+            raise RobotError(f"no surface {surface!r}: the surfaces are {', '.join(SURFACES)}")
+        red, green, blue = (int(c) for c in self._palette[SURFACES.index(surface)])
+        return red, green, blue
+
     def render(self, pose: Pose, brightness: float = 1.0) -> np.ndarray:
         """The ``(height, width, 3)`` uint8 RGB image seen from ``pose``, lit at ``brightness`` times the usual."""
         heading = math.radians(pose.heading)
@@ -88,9 +114,11 @@ class Camera:
         hits = cast_rays(self._box, sensor_origin(pose, self._radius), dx, dy)
         on_floor = self._to_floor < hits.distance
         above = self._lens_height + hits.distance * self._up > self._wall_height
-        surface = np.where(on_floor, 4, np.where(above, 5, hits.wall)).astype(np.intp)
+        surface = hits.wall.astype(np.intp)
+        surface[above] = 5
+        surface[on_floor] = 4
         reach = np.where(on_floor, self._to_floor, hits.distance) * self._ground
         light = self._shade[surface] * (np.float32(brightness) / (np.float32(1.0) + np.float32(self._falloff) * reach))
         light[surface == 5] = 1.0
-        pixels = self._palette[surface] * light[:, None]
+        pixels = np.take(self._palette, surface, axis=0) * light[:, None]
         return np.clip(pixels, 0, 255).astype(np.uint8).reshape(self.height, self.width, 3)

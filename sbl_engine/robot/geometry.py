@@ -66,12 +66,15 @@ def cast_rays(box: BoxBounds, origin: tuple[float, float], dx: np.ndarray, dy: n
     directions give parameters, normalised ones give inches.
     """
     ox, oy = origin
+    dx, dy = np.asarray(dx), np.asarray(dy)
+    xs, ys = dx.dtype.type, dy.dtype.type
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        tx = np.where(dx > 0, box.width - ox, -ox).astype(dx.dtype) / dx
-        ty = np.where(dy > 0, box.depth - oy, -oy).astype(dy.dtype) / dy
+        tx = np.where(dx > 0, xs(box.width - ox), xs(-ox)) / dx
+        ty = np.where(dy > 0, ys(box.depth - oy), ys(-oy)) / dy
     tx[~(tx >= 0)] = np.inf
     ty[~(ty >= 0)] = np.inf
     vertical = tx < ty
     distance = np.where(vertical, tx, ty)
-    wall = np.where(vertical, np.where(dx > 0, 1, 3), np.where(dy > 0, 0, 2)).astype(np.int8)
+    east_west = np.where(dx > 0, np.int8(1), np.int8(3))
+    wall = np.where(vertical, east_west, np.where(dy > 0, np.int8(0), np.int8(2)))
     return RayHits(distance, wall)

@@ -111,6 +111,10 @@ class Perceptor:
         """The features seen so far, in order of first sight."""
         return tuple(self._memory)
 
+    def restore(self, memory: tuple[Prototype, ...]) -> None:
+        """Remember exactly ``memory`` (as :attr:`memory` gave it), forgetting the rest: to resume a saved robot."""
+        self._memory = list(memory)
+
     def alias(self, name: str) -> str:
         """The display alias (nearest colour name) of feature ``name``, or ``name`` if unknown."""
         return next((p.alias for p in self._memory if p.name == name), name)

@@ -84,6 +84,19 @@ class RobotBody:
         self._body.angular_velocity = 0.0
         self._space.reindex_shapes_for_body(self._body)
 
+    def exact_pose(self) -> tuple[float, float, float]:
+        """The centre and the unwrapped angle in radians, exactly as the physics holds them."""
+        x, y = self._body.position
+        return float(x), float(y), float(self._body.angle)
+
+    def place_exactly(self, x: float, y: float, angle: float) -> None:
+        """Put the robot at rest at an :meth:`exact_pose`, bit for bit (no wrapping, no degrees)."""
+        self._body.position = (x, y)
+        self._body.angle = angle
+        self._body.velocity = (0.0, 0.0)
+        self._body.angular_velocity = 0.0
+        self._space.reindex_shapes_for_body(self._body)
+
     def touches_wall(self) -> bool:
         """Whether the body overlaps a wall."""
         return any(hit.shape in self._walls for hit in self._space.shape_query(self._shape))

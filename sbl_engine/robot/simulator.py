@@ -8,7 +8,14 @@ environment by action label. It knows nothing of perception.
 It owns the wiring from action labels to motor commands (where
 ``swapped_actions`` exchanges two commands) and three seeded random streams,
 split from one seed so that how often the robot looks never changes how it
-moves: actuation noise, sensor noise, and random poses.
+moves: actuation noise, sensor noise, and random poses. :meth:`Simulator.state`
+and :meth:`Simulator.restore` save and restore the pose and the streams
+exactly, so that a saved run goes on as if never stopped.
+
+The world may also change while the robot lives in it (the experiments of
+:mod:`sbl_engine.experiments.changes`): :meth:`Simulator.set_lighting` dims or
+brightens the light and :meth:`Simulator.repaint` repaints a wall. These
+changes are not part of :meth:`Simulator.state`.
 
 >>> from sbl_engine.robot.worldfile import load_world
 >>> sim = Simulator(load_world("box"), seed=7)
@@ -17,6 +24,10 @@ moves: actuation noise, sensor noise, and random poses.
 """
 
 from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -27,7 +38,23 @@ from .physics import RobotBody
 from .range_sensor import RangeSensor
 from .worldfile import Action, WorldFile
 
-__all__ = ["Simulator", "wire_actions"]
+__all__ = ["Simulator", "SimulatorState", "wire_actions"]
+
+
+class SimulatorState(NamedTuple):
+    """The simulator's changing part: the exact pose and the three streams' numpy states.
+
+    ``angle`` is the body's heading in radians, not wrapped (see
+    :meth:`~sbl_engine.robot.physics.RobotBody.exact_pose`); each stream is
+    its PCG64 ``bit_generator.state`` mapping.
+    """
+
+    x: float
+    y: float
+    angle: float
+    actuation: Mapping[str, Any]
+    sensing: Mapping[str, Any]
+    placing: Mapping[str, Any]
 
 
 def wire_actions(world: WorldFile, action_set: str | None = None) -> tuple[tuple[str, Action], ...]:
@@ -69,6 +96,7 @@ class Simulator:
         """The action labels, in the world file's order; all the learner knows of the actions."""
         self.camera = Camera(world)
         self.range_sensor = RangeSensor(world)
+        self._lighting = 1.0
         self.seed(seed)
         self._body = RobotBody(world, self.start_pose() if pose is None else self.check_pose(pose))
 
@@ -81,6 +109,48 @@ class Simulator:
     def pose(self) -> Pose:
         """Where the robot is now."""
         return self._body.pose
+
+    def state(self) -> SimulatorState:
+        """The exact pose and the streams' states, for :meth:`restore`."""
+        streams = (self._actuation, self._sensing, self._placing)
+        return SimulatorState(*self._body.exact_pose(), *(stream.bit_generator.state for stream in streams))
+
+    def restore(self, state: SimulatorState) -> None:
+        """Put the robot and the streams back exactly as :meth:`state` found them.
+
+        Raises:
+            RobotError: the pose puts the robot outside the box.
+        """
+        self.check_pose(Pose(state.x, state.y, 0.0))
+        self._body.place_exactly(state.x, state.y, state.angle)
+        for stream, saved in zip((self._actuation, self._sensing, self._placing), state[3:], strict=True):
+            stream.bit_generator.state = saved
+
+    @property
+    def lighting(self) -> float:
+        """How bright the light is now, relative to the world file's (1 unless :meth:`set_lighting` changed it)."""
+        return self._lighting
+
+    def set_lighting(self, factor: float) -> None:
+        """Light the box at ``factor`` times the world file's brightness from the next frame on.
+
+        A change of the world, not noise: clean renders (goal scenes) are lit
+        the same way, and the world's per-frame lighting noise still applies on top.
+
+        Raises:
+            RobotError: ``factor`` is negative or not finite.
+        """
+        if not (math.isfinite(factor) and factor >= 0):
+            raise RobotError(f"a lighting factor must be finite and not negative, not {factor!r}")
+        self._lighting = float(factor)
+
+    def repaint(self, surface: str, rgb: tuple[int, int, int]) -> None:
+        """Paint ``surface`` (``north``, ``east``, ``south``, ``west`` or ``floor``) ``rgb`` from the next frame on.
+
+        Raises:
+            RobotError: no such surface, or not an RGB colour.
+        """
+        self.camera.repaint(surface, rgb)
 
     def check_pose(self, pose: Pose) -> Pose:
         """``pose`` as a :class:`Pose`, if the robot fits inside the box there.
@@ -132,14 +202,15 @@ class Simulator:
     def camera_image(self, pose: Pose | None = None, noisy: bool = True) -> np.ndarray:
         """The camera's RGB image from ``pose`` (the robot's by default), mirrored when the world says so.
 
-        With ``noisy`` the world's lighting change and pixel noise (one draw a
-        pixel, added to all three channels) come from the sensor stream;
-        without, the image is the clean render.
+        The light is :attr:`lighting` times the world file's. With ``noisy`` the
+        world's lighting change and pixel noise (one draw a pixel, added to all
+        three channels) come from the sensor stream; without, the image is the
+        clean render.
         """
         noise = self.world.noise
-        brightness = 1.0
+        brightness = self._lighting
         if noisy and noise.lighting > 0:
-            brightness = max(0.0, 1.0 + noise.lighting * float(self._sensing.standard_normal()))
+            brightness *= max(0.0, 1.0 + noise.lighting * float(self._sensing.standard_normal()))
         image = self.camera.render(self.pose if pose is None else pose, brightness)
         if noisy and noise.image > 0:
             grain = self._sensing.standard_normal((*image.shape[:2], 1), dtype=np.float32) * np.float32(noise.image)

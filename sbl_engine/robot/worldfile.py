@@ -31,7 +31,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from sbl_rules.ast import check_name
 from sbl_rules.errors import ModelError, ModelFileError
-from sbl_rules.io import Locator, custom_error, load_located, validate_located
+from sbl_rules.io import Locator, custom_error, load_located, read_text, validate_located
 
 from .errors import RobotError
 
@@ -424,12 +424,18 @@ def find_world(name_or_path: str | Path) -> Path:
 def load_world(name_or_path: str | Path) -> WorldFile:
     """Load a world by shipped name (``"box"``) or by path, validated.
 
+    The file is read as model files are (:func:`sbl_rules.io.read_text`): at
+    most ``MAX_FILE_SIZE`` bytes of UTF-8, a bad byte located; a ``.json``
+    file is read as JSON, any other as YAML.
+
     Raises:
         RobotError: no such world.
-        sbl_rules.ModelFileError: the file is not valid YAML or not a valid world.
+        sbl_rules.ModelFileError: the file cannot be read, is not UTF-8 text,
+            is too large, is not valid YAML (JSON) or not a valid world.
     """
     path = find_world(name_or_path)
-    return parse_world(path.read_text(encoding="utf-8"), str(path))
+    syntax: Literal["yaml", "json"] = "json" if path.suffix.lower() == ".json" else "yaml"
+    return parse_world(read_text(path), str(path), syntax=syntax)
 
 
 def parse_world(text: str, source: str = "<world>", *, syntax: Literal["yaml", "json"] = "yaml") -> WorldFile:

@@ -49,10 +49,17 @@ def atomic_write(path: str | os.PathLike[str], data: str | bytes) -> None:
 
     Raises:
         OSError: the file could not be written; the old file is unchanged.
+            One raised on creating the temporary file names ``path`` (its
+            ``filename``), not the temporary file the user never asked for.
     """
     target = Path(os.path.realpath(path))
     payload = data.encode("utf-8") if isinstance(data, str) else bytes(data)
-    fd, temporary = _temporary(target.parent, target.name)
+    try:
+        fd, temporary = _temporary(target.parent, target.name)
+    except FileExistsError:
+        raise
+    except OSError as error:
+        raise OSError(error.errno, error.strerror, os.fspath(path)) from None
     try:
         with os.fdopen(fd, "wb") as stream:
             stream.write(payload)

@@ -199,7 +199,31 @@ def _yaml_data(data: dict[str, Any]) -> dict[str, Any]:
         for transition in learner.get("failed_transitions", ()):
             _yaml_observation(transition["before"])
             transition["rules"] = _Flow(transition["rules"])
+        for instance in learner.get("experience", ()):
+            _yaml_observation(instance["before"])
+            _yaml_observation(instance["after"])
+        if "environment" in learner:
+            _yaml_environment(learner["environment"])
     return data
+
+
+def _yaml_environment(environment: dict[str, Any]) -> None:
+    """Write the environment's streams, features and observations in flow style, in place."""
+    for name in ("actuation", "sensing", "placing", "reseeding"):
+        environment[name] = _FlowMap(environment[name])
+    _yaml_observation(environment["observation"])
+    if "features" in environment:
+        environment["features"] = [
+            _FlowMap(feature, colour=_Flow(feature["colour"]), rgb=_Flow(feature["rgb"]))
+            for feature in environment["features"]
+        ]
+    for scene in environment.get("goal_scenes", {}).values():
+        _yaml_observation(scene)
+    operator = environment.get("operator")
+    if operator is not None:
+        operator["rng"] = _FlowMap(operator["rng"])
+        if "pending" in operator:
+            operator["pending"] = _Flow(operator["pending"])
 
 
 def _yaml_observation(observation: dict[str, Any] | None) -> None:

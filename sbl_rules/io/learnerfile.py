@@ -4,7 +4,11 @@
 file, field for field with the same names: integers of any size (the PCG64
 state is 128 bits; YAML and JSON integers are exact), observations in the
 shape of a rule's ``before_past``, the goal clause as a notation string,
-plan steps and failed transitions as mappings. It refuses exactly what
+plan steps and failed transitions as mappings, and the optional
+``environment`` (:class:`EnvironmentV1`: the robot's exact pose, its random
+streams as mappings of the same integers, its perceptor's memory, the goal
+scenes it has perceived, the goal the run assigned, set E's scripted
+operator). It refuses exactly what
 :class:`~sbl_rules.learning.LearnerState` refuses, each problem located.
 """
 
@@ -12,14 +16,32 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from pydantic import PlainValidator, WithJsonSchema, model_validator
+from pydantic import Field, PlainValidator, WithJsonSchema, model_validator
 
-from ..learning import COUNTED, RNG_LIMITS, LearnerState, PlanStep
+from ..learning import (
+    COUNTED,
+    RNG_LIMITS,
+    EnvironmentState,
+    GeneratorState,
+    LearnerState,
+    OperatorState,
+    PlanStep,
+    RememberedFeature,
+)
 from .clauses import clause_to_data
-from .filetypes import ConditionClause, Name, ObservationV1, RuleId, StrictModel
+from .filetypes import ConditionClause, Name, Number, ObservationV1, RuleId, StrictModel
 from .located import _type_name, custom_error
 
-__all__ = ["FailedTransitionV1", "LearnerV1", "PlanStepV1"]
+__all__ = [
+    "EnvironmentV1",
+    "FailedTransitionV1",
+    "GeneratorV1",
+    "InstanceV1",
+    "LearnerV1",
+    "OperatorV1",
+    "PlanStepV1",
+    "RememberedFeatureV1",
+]
 
 
 def _integer(value: object) -> int:
@@ -62,6 +84,16 @@ U32 = Annotated[
 ]
 
 
+def _text(value: object) -> str:
+    if not isinstance(value, str) or not value:
+        raise custom_error(f"expected a non-empty string, not {_type_name(value)}")
+    return value
+
+
+Text = Annotated[str, PlainValidator(_text), WithJsonSchema({"type": "string", "minLength": 1})]
+Channel = Annotated[int, PlainValidator(_below(256)), WithJsonSchema({"type": "integer", "minimum": 0, "maximum": 255})]
+
+
 class PlanStepV1(StrictModel):
     """One step of the current plan."""
 
@@ -86,6 +118,21 @@ class PlanStepV1(StrictModel):
         return data
 
 
+class InstanceV1(StrictModel):
+    """One remembered instance: the observation before, the action, the observation after."""
+
+    before: ObservationV1
+    """What was seen before the action."""
+    action: Name
+    """The action."""
+    after: ObservationV1
+    """What was seen after it."""
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data in file order."""
+        return {"before": self.before.to_data(), "action": self.action, "after": self.after.to_data()}
+
+
 class FailedTransitionV1(StrictModel):
     """A plan step that diverged: the planner avoids it from that observation."""
 
@@ -97,6 +144,157 @@ class FailedTransitionV1(StrictModel):
     def to_data(self) -> dict[str, Any]:
         """Plain data in file order."""
         return {"before": self.before.to_data(), "rules": list(self.rules)}
+
+
+class GeneratorV1(StrictModel):
+    """A PCG64 random stream: numpy's ``bit_generator.state`` as exact integers."""
+
+    state: U128
+    """The 128-bit state."""
+    inc: U128
+    """The 128-bit increment."""
+    has_uint32: Bit = 0
+    """1 when half of a 64-bit draw is buffered."""
+    uinteger: U32 = 0
+    """The buffered 32-bit half."""
+
+    def to_ast(self) -> GeneratorState:
+        """The :class:`~sbl_rules.learning.GeneratorState` this describes."""
+        return GeneratorState(self.state, self.inc, self.has_uint32, self.uinteger)
+
+    @classmethod
+    def from_ast(cls, state: GeneratorState) -> GeneratorV1:
+        """The file form of ``state``."""
+        return cls(state=state.state, inc=state.inc, has_uint32=state.has_uint32, uinteger=state.uinteger)
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data in file order, every field written."""
+        return {"state": self.state, "inc": self.inc, "has_uint32": self.has_uint32, "uinteger": self.uinteger}
+
+
+class RememberedFeatureV1(StrictModel):
+    """A feature the perceptor remembers: its label and its colour."""
+
+    name: Name
+    """The label, ``OBJ1``, ``OBJ2``, ... in order of first sight."""
+    colour: tuple[Number, Number, Number]
+    """Its point of the HSV colour cylinder, which pixels are matched to."""
+    rgb: tuple[Channel, Channel, Channel]
+    """Its mean colour, 0-255 a channel."""
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data in file order."""
+        return {"name": self.name, "colour": list(self.colour), "rgb": list(self.rgb)}
+
+
+class OperatorV1(StrictModel):
+    """Set E's scripted operator: its random stream and the actions it will repeat next."""
+
+    rng: GeneratorV1
+    """Its random stream."""
+    pending: tuple[Name, ...] = ()
+    """The actions it has decided to repeat next, in order."""
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data in file order; no pending actions are left out."""
+        data: dict[str, Any] = {"rng": self.rng.to_data()}
+        if self.pending:
+            data["pending"] = list(self.pending)
+        return data
+
+
+class EnvironmentV1(StrictModel):
+    """The simulated robot's world as the run left it: resuming from it goes on exactly."""
+
+    x: Number
+    """The robot's centre, inches from the west wall."""
+    y: Number
+    """The robot's centre, inches from the south wall."""
+    angle: Number
+    """Its heading in radians, counter-clockwise from east, not wrapped (as the physics holds it)."""
+    actuation: GeneratorV1
+    """The actuation noise stream."""
+    sensing: GeneratorV1
+    """The sensor noise stream."""
+    placing: GeneratorV1
+    """The random-pose stream."""
+    reseeding: GeneratorV1
+    """The stream that reseeds the other three when the robot is placed."""
+    observation: ObservationV1
+    """What the robot perceives now, the range reading included."""
+    features: tuple[RememberedFeatureV1, ...] = ()
+    """What its perceptor remembers, in order of first sight."""
+    goal_scenes: dict[Text, ObservationV1] = Field(default_factory=dict)
+    """The goal scenes perceived so far, by name."""
+    goal: Text | None = None
+    """The goal the run has assigned, as given: a goal scene's name or a condition clause's text."""
+    operator: OperatorV1 | None = None
+    """Set E's scripted operator, when the run has one."""
+
+    @model_validator(mode="after")
+    def _features_unique(self) -> EnvironmentV1:
+        seen: set[str] = set()
+        problems: list[tuple[tuple[str | int, ...], str, None, None]] = []
+        for index, feature in enumerate(self.features):
+            if feature.name in seen:
+                problems.append((("features", index, "name"), f"feature {feature.name} is named twice", None, None))
+            seen.add(feature.name)
+        if problems:
+            raise custom_error("", problems)
+        return self
+
+    def to_ast(self) -> EnvironmentState:
+        """The :class:`~sbl_rules.learning.EnvironmentState` this describes."""
+        operator = self.operator
+        return EnvironmentState(
+            x=self.x,
+            y=self.y,
+            angle=self.angle,
+            **{name: getattr(self, name).to_ast() for name in _STREAMS},
+            observation=self.observation.to_ast(),
+            features=tuple(RememberedFeature(f.name, f.colour, f.rgb) for f in self.features),
+            goal_scenes=tuple((name, scene.to_ast()) for name, scene in self.goal_scenes.items()),
+            goal=self.goal,
+            operator=OperatorState(operator.rng.to_ast(), operator.pending) if operator is not None else None,
+        )
+
+    @classmethod
+    def from_ast(cls, state: EnvironmentState) -> EnvironmentV1:
+        """The file form of ``state``."""
+        operator = state.operator
+        return cls(
+            x=state.x,
+            y=state.y,
+            angle=state.angle,
+            **{name: GeneratorV1.from_ast(getattr(state, name)) for name in _STREAMS},
+            observation=ObservationV1.from_ast(state.observation),
+            features=tuple(RememberedFeatureV1(name=f.name, colour=f.colour, rgb=f.rgb) for f in state.features),
+            goal_scenes={name: ObservationV1.from_ast(scene) for name, scene in state.goal_scenes},
+            goal=state.goal,
+            operator=(
+                OperatorV1(rng=GeneratorV1.from_ast(operator.rng), pending=operator.pending)
+                if operator is not None
+                else None
+            ),
+        )
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data in field order; what is absent or empty is left out."""
+        data: dict[str, Any] = {"x": self.x, "y": self.y, "angle": self.angle}
+        data.update((name, getattr(self, name).to_data()) for name in _STREAMS)
+        data["observation"] = self.observation.to_data()
+        if self.features:
+            data["features"] = [feature.to_data() for feature in self.features]
+        if self.goal_scenes:
+            data["goal_scenes"] = {name: scene.to_data() for name, scene in self.goal_scenes.items()}
+        if self.goal is not None:
+            data["goal"] = self.goal
+        if self.operator is not None:
+            data["operator"] = self.operator.to_data()
+        return data
+
+
+_STREAMS = ("actuation", "sensing", "placing", "reseeding")
 
 
 class LearnerV1(StrictModel):
@@ -154,6 +352,10 @@ class LearnerV1(StrictModel):
     """Plans dropped in a row since the last detour."""
     exploring: Count = 0
     """Exploratory actions left in the current detour."""
+    experience: tuple[InstanceV1, ...] = ()
+    """The learner's recent instances, oldest first (they choose the reasons of splits and refinements)."""
+    environment: EnvironmentV1 | None = None
+    """The simulated robot's world as the run left it (``sbl learn``), to resume the run exactly."""
 
     @model_validator(mode="after")
     def _consistent(self) -> LearnerV1:
@@ -179,6 +381,8 @@ class LearnerV1(StrictModel):
             plan_failed_at=_observation(self.plan_failed_at),
             plan_failed_model=self.plan_failed_model,
             failed_transitions=tuple((t.before.to_ast(), t.rules) for t in self.failed_transitions),
+            experience=tuple((i.before.to_ast(), i.action, i.after.to_ast()) for i in self.experience),
+            environment=self.environment.to_ast() if self.environment is not None else None,
         )
 
     @classmethod
@@ -205,6 +409,11 @@ class LearnerV1(StrictModel):
                 FailedTransitionV1(before=ObservationV1.from_ast(before), rules=ids)
                 for before, ids in state.failed_transitions
             ),
+            experience=tuple(
+                InstanceV1(before=ObservationV1.from_ast(before), action=action, after=ObservationV1.from_ast(after))
+                for before, action, after in state.experience
+            ),
+            environment=EnvironmentV1.from_ast(state.environment) if state.environment is not None else None,
         )
 
     def to_data(self) -> dict[str, Any]:
@@ -218,8 +427,10 @@ class LearnerV1(StrictModel):
                 value = value.to_data()
             elif name == "goal_condition":
                 value = clause_to_data(value)
-            elif name in ("plan", "failed_transitions"):
+            elif name in ("plan", "failed_transitions", "experience"):
                 value = [item.to_data() for item in value]
+            elif name == "environment":
+                value = value.to_data()
             data[name] = value
         return data
 
