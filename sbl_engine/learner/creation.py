@@ -26,7 +26,7 @@ from sbl_engine.semantics import is_present
 from sbl_rules import Condition, Observation, Rule
 from sbl_rules.ops import Op
 
-from .surprise import EXACT, Significance, change, changes
+from .surprise import EXACT, Significance, changes
 
 __all__ = ["candidates", "create", "prerequisite"]
 
@@ -45,10 +45,7 @@ def create(
     significance: Significance = EXACT,
 ) -> Rule | None:
     """Eq. 4 from one instance, or ``None`` when surprise analysis finds no change."""
-    p1 = change(before, after, priority, significance)
-    if p1 is None:
-        return None
-    return create_rule(rule_id, prerequisite(p1.feature, before), action, p1, (before, after))
+    return next(candidates(rule_id, before, action, after, priority, significance), None)
 
 
 def candidates(
