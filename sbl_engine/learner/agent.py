@@ -438,6 +438,7 @@ class Agent:
             setbacks=self._setbacks,
             exploring=self._exploring,
             experience=tuple(self._learner.experience) if self._learner.experience is not None else (),
+            environment=None,
         )
 
 

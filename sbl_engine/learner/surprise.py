@@ -293,8 +293,8 @@ def _thresholds(
         low, high = min(first, second), max(first, second)
         known = {attribute(name, op.family, obs) for obs in seen if obs.feature(name) is not None}
         inside = sorted(v for v in known | {low, high} if low <= v <= high)
-        cuts = {threshold(">", upper, lower) for lower, upper in pairwise(inside)} - {None, middle}
-        values.extend(sorted(cuts, key=lambda v: (abs(v - middle), v)))  # type: ignore[operator]
+        cuts = {cut for lower, upper in pairwise(inside) if (cut := threshold(">", upper, lower)) is not None}
+        values.extend(sorted(cuts - {middle}, key=lambda v: (abs(v - middle), v)))
     for value in values:
         candidate = Condition(name, op, value)
         if condition_holds(candidate, past) and not condition_holds(candidate, current):
