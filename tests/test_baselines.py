@@ -244,8 +244,8 @@ RUNS = [
     {
         "seed": 0,
         "sbl": [
-            _leg(40, True, 40, plan_actions=4, plan_start=[1, 1, 0], oracle_from_plan=2),
-            _leg(10, True, 10, plan_actions=2, plan_start=[2, 2, 0], oracle_from_plan=2),
+            _leg(40, True, 40, plan_actions=4, plan_length=5, plan_start=[1, 1, 0], oracle_from_plan=2),
+            _leg(10, True, 10, plan_actions=2, plan_length=2, plan_start=[2, 2, 0], oracle_from_plan=2),
         ],
         "q_learning": [_leg(500, True, 60), _leg(2000, False, None)],
         "random_walk": [_leg(300, True, 300), _leg(100, True, 100)],
@@ -253,7 +253,10 @@ RUNS = [
     },
     {
         "seed": 1,
-        "sbl": [_leg(60, True, 20, plan_actions=6, plan_start=[3, 3, 0], oracle_from_plan=3), _leg(600, False, None)],
+        "sbl": [
+            _leg(60, True, 20, plan_actions=6, plan_length=6, plan_start=[3, 3, 0], oracle_from_plan=3),
+            _leg(600, False, None),
+        ],
         "q_learning": [_leg(2000, False, 900), _leg(700, True, 30)],
         "random_walk": [_leg(100, True, 100), _leg(2000, False, None)],
         "oracle": {"start": 7},
@@ -278,7 +281,14 @@ def test_summarise_ratios_bounds_transfer_and_plans():
     assert single["q_first"]["mean"] == 480.0
     assert single["oracle"]["mean"] == 6.0 and single["oracle"]["ratio_to_sbl"]["value"] == 0.12
     assert summary["transfer"]["sbl"]["legs"][1]["reached"] == 1 and summary["transfer"]["sbl"]["all"]["runs"] == 4
-    assert summary["plans"][0] == {"leg": 1, "plans": 2, "sbl_mean": 5.0, "oracle_mean": 2.5, "ratio_mean": 2.0}
+    assert summary["plans"][0] == {
+        "leg": 1,
+        "plans": 2,
+        "planned_mean": 5.5,
+        "sbl_mean": 5.0,
+        "oracle_mean": 2.5,
+        "ratio_mean": 2.0,
+    }
     assert summary["plans"][1]["plans"] == 1
     assert summary["sbl_chance_first"] == [1, 0]
     transfer_all = summarise(RUNS, {"sbl": 600, "baselines": 2000}, 2)["transfer"]["q_learning"]["all"]
@@ -290,16 +300,18 @@ def test_markdown_marks_lower_bounds():
     text = markdown({"settings": settings, "summary": summarise(RUNS, {"sbl": 600, "baselines": 2000}, 2)})
     assert "| Q-learning (reliably) | 1/2 | ≥1250 | 1250 | 500-2000 | ≥25 |" in text
     assert "| SBL (by plan) | 50 (2/2) | ≥305 (1/2) | ≥177.5 (3/4) |" in text
-    assert "| 1 | 2 | 5 | 2.5 | 2 |" in text
+    assert "| 1 | 2 | 5.5 | 5 | 2.5 | 2 |" in text
     assert "by chance before its plan reached it in 1 of its 2 first legs" in text
+    one = markdown(
+        {"settings": {**settings, "legs": 1}, "summary": summarise(RUNS, {"sbl": 600, "baselines": 2000}, 1)}
+    )
+    assert "Multi-goal transfer" in text and "Multi-goal transfer" not in one and "Single goal" in one
 
 
 def test_compare_renders_a_saved_report_and_rejects_bad_arguments(tmp_path, capsys):
     settings = {"world": "box", "preset": "A", "seeds": [0, 1], "budget": 2000, "sbl_budget": 600, "legs": 2}
     saved = tmp_path / "report.json"
-    saved.write_text(
-        json.dumps({"settings": settings, "runs": RUNS, "summary": summarise(RUNS, {"sbl": 600, "baselines": 2000}, 2)})
-    )
+    saved.write_text(json.dumps({"settings": settings, "runs": RUNS, "summary": {"stale": True}}))
     assert compare.main(["--render", str(saved)]) == 0
     assert "Multi-goal transfer" in capsys.readouterr().out
     with pytest.raises(SystemExit) as raised:

@@ -55,7 +55,7 @@ from sbl_rules import SblError
 __all__ = ["RUNNERS", "compare", "main", "settings_of"]
 
 RUNNERS = ("random_walk", "q_learning", "sbl", "oracle")
-"""What runs for each seed, in order (the oracle needs SBL's plans)."""
+"""What runs for each seed, in order; ``sbl`` includes the oracle's paths from its plans' starts."""
 
 
 def settings_of(args: argparse.Namespace) -> dict[str, Any]:
@@ -125,7 +125,9 @@ def _brief(result: Any) -> str:
     return ", ".join(f"{leg['actions']}{'' if leg['reached'] else '!'}" for leg in result)
 
 
-def _reusable(previous: list[dict[str, Any]], settings: dict[str, Any], rerun: set[str]) -> dict[int, dict[str, Any]]:
+def _reusable(
+    previous: Sequence[dict[str, Any]], settings: dict[str, Any], rerun: set[str]
+) -> dict[int, dict[str, Any]]:
     """Per seed, the results to take from ``previous`` reports: each runner's from the first that has it."""
     reused: dict[int, dict[str, Any]] = {}
     legs = settings["legs"]
@@ -158,15 +160,21 @@ def compare(
     chosen = preset(settings["preset"])
     oracle = Oracle(settings["world"], chosen.action_set, chosen.has_range, OracleSettings(**settings["oracle"]))
     reusable = _reusable(previous, settings, set(rerun))
-    budgets = {"sbl": settings["sbl_budget"], "baselines": settings["budget"]}
     runs: list[dict[str, Any]] = []
     report: dict[str, Any] = {}
     for seed in settings["seeds"]:
         runs.append(_run_seed(seed, settings, reusable.get(seed, {}), oracle, skip))
-        report = {"settings": settings, "runs": runs, "summary": summarise(runs, budgets, settings["legs"])}
+        report = _summarised({"settings": settings, "runs": runs})
         if save is not None:
             _write(save, _dumps(report))
     return report
+
+
+def _summarised(report: dict[str, Any]) -> dict[str, Any]:
+    """``report`` with its summary made again from its runs (by this version of the summary)."""
+    settings = report["settings"]
+    budgets = {"sbl": settings["sbl_budget"], "baselines": settings["budget"]}
+    return {**report, "summary": summarise(report["runs"], budgets, settings["legs"])}
 
 
 def _dumps(report: dict[str, Any]) -> str:
@@ -222,7 +230,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     if args.render is not None:
-        sys.stdout.write(markdown(_load(args.render)))
+        sys.stdout.write(markdown(_summarised(_load(args.render))))
         return 0
     if args.quick:
         args.seeds, args.legs, args.budget, args.sbl_budget = 2, 2, 300, 150

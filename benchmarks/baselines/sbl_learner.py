@@ -113,7 +113,7 @@ class SblRun:
         return Leg(goal, start, False, budget, first_seen, self._figures())
 
     def _figures(self) -> dict[str, object]:
-        """The leg's surprises, actions that changed nothing, plans found, and the rules at its end."""
+        """The leg's surprises, ``NoChange`` events (a rule was due, nothing changed), plans found, rules."""
         return {**self._counts, "rules": self.agent.counters.rules}
 
     def _plan_details(self, reached: GoalReached) -> dict[str, object]:

@@ -104,12 +104,13 @@ def _plans(runs: list[dict[str, Any]], legs: int) -> list[dict[str, Any]]:
             sbl = run.get("sbl") or []
             details = sbl[index]["details"] if index < len(sbl) else {}
             if details.get("oracle_from_plan"):
-                pairs.append((details["plan_actions"], details["oracle_from_plan"]))
-        ratios = [ours / best for ours, best in pairs]
+                pairs.append((details["plan_actions"], details["oracle_from_plan"], details["plan_length"]))
+        ratios = [ours / best for ours, best, _ in pairs]
         rows.append(
             {
                 "leg": index + 1,
                 "plans": len(pairs),
+                "planned_mean": round(statistics.fmean(p[2] for p in pairs), 2) if pairs else None,
                 "sbl_mean": round(statistics.fmean(p[0] for p in pairs), 2) if pairs else None,
                 "oracle_mean": round(statistics.fmean(p[1] for p in pairs), 2) if pairs else None,
                 "ratio_mean": round(statistics.fmean(ratios), 2) if ratios else None,
@@ -175,12 +176,21 @@ def _ratio_text(ratio: dict[str, Any] | None) -> str:
 
 
 def markdown(report: dict[str, Any]) -> str:
-    """The report's tables as Markdown."""
+    """The report's tables as Markdown (the transfer table only with more than one leg)."""
     settings, summary = report["settings"], report["summary"]
     seeds = settings["seeds"]
     lines = [
         f"Baselines on world `{settings['world']}`, preset {settings['preset']}, seeds {seeds[0]}-{seeds[-1]} "
         f"({len(seeds)}), budget {settings['budget']} actions a leg ({settings['sbl_budget']} for SBL).",
+        *_single_table(summary),
+        *(_transfer_table(summary, settings["legs"]) if settings["legs"] > 1 else []),
+        *_plans_table(summary),
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def _single_table(summary: dict[str, Any]) -> list[str]:
+    lines = [
         "",
         "**Single goal** (the first leg, from the seed's start pose):",
         "",
@@ -197,7 +207,6 @@ def markdown(report: dict[str, Any]) -> str:
             f"| {label} | {reached} | {_mean(row)} | {_number(row['median'])} | {span} "
             f"| {_ratio_text(row['ratio_to_sbl'])} |"
         )
-    legs = settings["legs"]
     chance = summary.get("sbl_chance_first")
     if chance and summary["single"].get("sbl"):
         lines += [
@@ -205,7 +214,11 @@ def markdown(report: dict[str, Any]) -> str:
             f"SBL had seen the goal by chance before its plan reached it in {chance[0]} of its "
             f"{summary['single']['sbl']['reached']} first legs reached by plan.",
         ]
-    lines += [
+    return lines
+
+
+def _transfer_table(summary: dict[str, Any], legs: int) -> list[str]:
+    lines = [
         "",
         "**Multi-goal transfer** (the corners one after another; mean actions a leg, reached/runs):",
         "",
@@ -216,14 +229,18 @@ def markdown(report: dict[str, Any]) -> str:
         row = summary["transfer"][key]
         cells = [f"{_mean(s)} ({s['reached']}/{s['runs']})" if s else "-" for s in [*row["legs"], row["all"]]]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
-    lines += [
+    return lines
+
+
+def _plans_table(summary: dict[str, Any]) -> list[str]:
+    lines = [
         "",
         "**SBL's plans against the oracle** (actions from a plan's start to the goal; the oracle from the same pose):",
         "",
-        "| Leg | Plans | SBL mean | Oracle mean | Ratio (mean) |",
-        "|---|---|---|---|---|",
+        "| Leg | Plans | Planned length mean | SBL actions mean | Oracle mean | Ratio (mean) |",
+        "|---|---|---|---|---|---|",
     ]
     for row in summary["plans"]:
-        values = [_number(row[k]) for k in ("sbl_mean", "oracle_mean", "ratio_mean")]
-        lines.append(f"| {row['leg']} | {row['plans']} | {values[0]} | {values[1]} | {values[2]} |")
-    return "\n".join(lines) + "\n"
+        values = " | ".join(_number(row.get(k)) for k in ("planned_mean", "sbl_mean", "oracle_mean", "ratio_mean"))
+        lines.append(f"| {row['leg']} | {row['plans']} | {values} |")
+    return lines
