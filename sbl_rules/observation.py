@@ -92,6 +92,25 @@ class Observation:
         items = (tuple(self._features.items()), tuple(self._sensors.items()))
         object.__setattr__(self, "_hash", hash(items))
 
+    @classmethod
+    def from_checked(
+        cls, features: Mapping[str, tuple[Number, Number, Number]], sensors: Mapping[str, Number]
+    ) -> Observation:
+        """An observation made of parts that are known to be valid, without checking them again.
+
+        For code that derives observations from observations (the planner forecasts
+        thousands per search): the names must be those of valid observations and
+        the values finite numbers, sizes not negative. Anything else must go
+        through the constructor, which checks.
+        """
+        made = object.__new__(cls)
+        feats = {name: FeatureState(*features[name]) for name in sorted(features)}
+        sens = {name: sensors[name] for name in sorted(sensors)}
+        object.__setattr__(made, "_features", feats)
+        object.__setattr__(made, "_sensors", sens)
+        object.__setattr__(made, "_hash", hash((tuple(feats.items()), tuple(sens.items()))))
+        return made
+
     @property
     def features(self) -> Mapping[str, FeatureState]:
         """Present features by name, in name order (a read-only view)."""

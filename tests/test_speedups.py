@@ -6,7 +6,10 @@ float64 detour. These are the plain formulas they replaced, kept here as the
 reference: every image and every hit must be bit for bit the same, or learned
 models and experiment results would shift. ``check_name`` remembers the names
 it has found valid; it must still accept and refuse exactly what the plain
-check does, the first time and every time after.
+check does, the first time and every time after. The planner's forecasts
+compile each prediction atom's effect and check once per search and make
+observations from parts already checked; they must forecast what the plain
+formulas did.
 """
 
 import math
@@ -17,10 +20,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from sbl_engine.planning import prediction
 from sbl_engine.robot import Camera, Pose, load_world
 from sbl_engine.robot.geometry import BoxBounds, RayHits, cast_rays, sensor_origin
-from sbl_rules import ModelError
+from sbl_engine.semantics import attribute, is_present, prediction_holds
+from sbl_rules import ModelError, Observation
 from sbl_rules.ast import check_name
+from sbl_rules.ops import Op
+from sbl_rules.strategies import observations, predictions
 
 WORLD = load_world("box")
 CAMERA = Camera(WORLD)
@@ -125,3 +132,75 @@ def test_check_name_refuses_what_is_not_text_even_after_the_text_is_known(name):
     check_name("RedWall")
     with pytest.raises(ModelError):
         check_name(name)
+
+
+# The planner's forecasts: compiled effects and checks, observations made without re-checking.
+
+
+def plain_apply(atom, current, features, sensors, instance, appeared) -> None:
+    """The forecast of one atom as the planner made it before its effects were compiled."""
+    name, op = atom.feature, atom.op
+    if op is Op.ABSENT:
+        features.pop(name, None)
+        sensors.pop(name, None)
+        return
+    if op is Op.PRESENT:
+        if name not in features and name not in sensors:
+            prediction._appear(name, features, sensors, instance)
+            appeared.add(name)
+        return
+    if (name not in features and name not in sensors) or (name in sensors and op.family != "size"):
+        return
+    if atom.value is None:
+        base = (
+            attribute(name, op.family, current)
+            if is_present(name, current)
+            else prediction._get(name, op.family, features, sensors)
+        )
+        value = base + prediction._step(op.relation, prediction._delta(name, op.family, instance))
+    else:
+        value = prediction._target(op.relation, atom.value, prediction._seen_after(name, op.family, instance))
+    if op.family == "size":
+        value = max(0, value)
+    if name in sensors:
+        sensors[name] = value
+    else:
+        features[name][prediction._INDEX[op.family]] = value
+
+
+def _parts(observation: Observation) -> tuple[dict, dict]:
+    return {name: list(state) for name, state in observation.features.items()}, dict(observation.sensors)
+
+
+@given(
+    st.lists(predictions(), min_size=1, max_size=4),
+    observations(),
+    observations(),
+    st.one_of(st.none(), st.tuples(observations(), observations())),
+)
+@settings(max_examples=300, deadline=None)
+def test_compiled_effects_forecast_what_the_plain_formula_did(atoms, current, start, instance) -> None:
+    plain_features, plain_sensors = _parts(start)
+    features, sensors = _parts(start)
+    plain_appeared: set[str] = set()
+    appeared: set[str] = set()
+    for atom in atoms:
+        plain_apply(atom, current, plain_features, plain_sensors, instance, plain_appeared)
+        prediction._effect(atom, instance)(current, features, sensors, appeared)
+    assert (features, sensors, appeared) == (plain_features, plain_sensors, plain_appeared)
+
+
+@given(predictions(), observations(), observations())
+@settings(max_examples=300, deadline=None)
+def test_compiled_checks_agree_with_prediction_holds(atom, before, after) -> None:
+    assert prediction._check(atom)(before, after) == prediction_holds(atom, before, after)
+
+
+@given(observations())
+@settings(max_examples=200, deadline=None)
+def test_an_observation_from_checked_parts_is_the_checked_observation(observation) -> None:
+    made = Observation.from_checked(dict(reversed(observation.features.items())), dict(observation.sensors))
+    assert made == observation
+    assert hash(made) == hash(observation)
+    assert list(made.features) == list(observation.features)
+    assert repr(made) == repr(observation)

@@ -161,7 +161,7 @@ def settled(observation: Observation, uncertain: Iterable[str], reference: Obser
     }
     if not replaced:
         return observation
-    return Observation({**observation.features, **replaced}, observation.sensors)
+    return Observation.from_checked({**observation.features, **replaced}, observation.sensors)
 
 
 _Key = tuple[Observation, frozenset[str]]

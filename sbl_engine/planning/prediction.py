@@ -46,7 +46,7 @@ import heapq
 import operator
 from collections.abc import Callable, Iterable, Sequence
 
-from sbl_engine.semantics import attribute, holds_on_pair, is_present, prediction_holds
+from sbl_engine.semantics import attribute, holds_on_pair, is_present
 from sbl_rules import And, Clause, Constant, Not, Observation, Or, Prediction, Rule
 from sbl_rules.ast import Value
 from sbl_rules.ops import Op
@@ -173,32 +173,38 @@ class Forecaster:
     def __init__(self, instance_of: InstanceOf = own_instance) -> None:
         self._instance_of = instance_of
         self._plans: dict[str, tuple[Instance | None, list[list[Prediction]], frozenset[str]]] = {}
-        self._observations: dict[tuple, Observation] = {}
+        self._effects: dict[str, list[list[_Effect]]] = {}
+        self._checks: dict[str, list[list[_Check]]] = {}
+        self._observations: dict[Observation, Observation] = {}
         self._verdicts: dict[tuple[str, Observation, Observation], frozenset[str]] = {}
 
     def _observation(self, features: dict, sensors: dict) -> Observation:
-        """The observation of this state, made once per search (making one checks every name)."""
-        key = _state_key(features, sensors)
-        made = self._observations.get(key)
-        if made is None:
-            made = self._observations[key] = _observation(features, sensors)
-        return made
+        """The observation of this state; equal forecasts share one object for the search."""
+        made = _observation(features, sensors)
+        return self._observations.setdefault(made, made)
 
     def _plan(self, rule: Rule) -> tuple[Instance | None, list[list[Prediction]], frozenset[str]]:
         plan = self._plans.get(rule.id)
         if plan is None:
             instance = self._instance_of(rule)
-            plan = (instance, alternatives(rule, instance), rule.predictions.features())
+            ways = alternatives(rule, instance)
+            plan = (instance, ways, rule.predictions.features())
             self._plans[rule.id] = plan
+            self._effects[rule.id] = [[_effect(atom, instance) for atom in way] for way in ways]
+            self._checks[rule.id] = [[_check(atom) for atom in way] for way in ways]
         return plan
 
-    def _doubts(
-        self, rule: Rule, before: Observation, after: Observation, atoms: Sequence[Prediction] | None = None
-    ) -> frozenset[str]:
-        """Nothing when the applied ``atoms`` (a way the rule comes true) still hold on the forecast,
-        else every name the rule predicts; without ``atoms``, the rule's whole predictions are judged."""
-        if atoms is not None:
-            if all(prediction_holds(atom, before, after) for atom in atoms):
+    def _way_effects(self, rule: Rule) -> list[list[_Effect]]:
+        """The effects of each of ``rule``'s ways of coming true (:func:`_effect`)."""
+        self._plan(rule)
+        return self._effects[rule.id]
+
+    def _doubts(self, rule: Rule, before: Observation, after: Observation, way: int | None = None) -> frozenset[str]:
+        """Nothing when the applied way ``way`` of the rule's coming true still holds on the forecast,
+        else every name the rule predicts; without ``way``, the rule's whole predictions are judged."""
+        if way is not None:
+            checks = self._checks[rule.id]
+            if not checks or all(check(before, after) for check in checks[way]):
                 return frozenset()
             return self._plan(rule)[2]
         key = (rule.id, before, after)
@@ -239,25 +245,25 @@ class Forecaster:
             results.append(outcome)
 
     def _combinations(self, observation: Observation, rules: Sequence[Rule]) -> list[tuple[dict, dict, set, dict]]:
-        ways = [self._plan(rule)[1] or [[]] for rule in rules]
+        effects = [self._way_effects(rule) or [[]] for rule in rules]
         bases = []
         made: set[tuple] = set()
-        for pick in _cheapest_picks([len(w) for w in ways], MAX_COMBINATIONS * 2):
+        for pick in _cheapest_picks([len(way) for way in effects], MAX_COMBINATIONS * 2):
             features = {name: list(state) for name, state in observation.features.items()}
             sensors, appeared = dict(observation.sensors), set[str]()
-            for rule, choices, index in zip(rules, ways, pick, strict=True):
-                for atom in choices[index]:
-                    _apply(atom, observation, features, sensors, self._plan(rule)[0], appeared)
-            key = (_state_key(features, sensors), frozenset(appeared))
+            for choices, index in zip(effects, pick, strict=True):
+                for effect in choices[index]:
+                    effect(observation, features, sensors, appeared)
+            predicted = self._observation(features, sensors)
+            key = (predicted, frozenset(appeared))
             if key in made:
                 continue
             made.add(key)
             if len(made) > MAX_COMBINATIONS:
                 break
-            predicted = self._observation(features, sensors)
             doubts = {
-                rule.id: self._doubts(rule, observation, predicted, choices[index])
-                for rule, choices, index in zip(rules, ways, pick, strict=True)
+                rule.id: self._doubts(rule, observation, predicted, index)
+                for rule, index in zip(rules, pick, strict=True)
             }
             bases.append((features, sensors, appeared, doubts))
         return bases
@@ -279,9 +285,10 @@ class Forecaster:
         )
         more_sensors = dict(sensors) if concrete else dict(observation.sensors)
         more_appeared = set(appeared)
-        instance, ways, touched = self._plan(extra)
-        for atom in ways[0] if ways else []:
-            _apply(atom, observation, more_features, more_sensors, instance, more_appeared)
+        touched = self._plan(extra)[2]
+        ways = self._way_effects(extra)
+        for effect in ways[0] if ways else []:
+            effect(observation, more_features, more_sensors, more_appeared)
         if concrete and more_features == features and more_sensors == sensors:
             return None
         predicted = self._observation(more_features, more_sensors)
@@ -311,12 +318,8 @@ def _cheapest_picks(sizes: list[int], count: int) -> list[tuple[int, ...]]:
     return picks
 
 
-def _state_key(features: dict, sensors: dict) -> tuple:
-    return (tuple(sorted((name, tuple(state)) for name, state in features.items())), tuple(sorted(sensors.items())))
-
-
 def _observation(features: dict, sensors: dict) -> Observation:
-    return Observation({name: tuple(state) for name, state in features.items()}, sensors)
+    return Observation.from_checked(features, sensors)
 
 
 def _uncertain(predicted: Observation, appeared: set[str], doubts: Iterable[frozenset[str]]) -> frozenset[str]:
@@ -337,37 +340,75 @@ def _appear(name: str, features: dict, sensors: dict, instance: Instance | None)
     features[name] = [0, 0, 0]
 
 
-def _apply(
-    atom: Prediction, current: Observation, features: dict, sensors: dict, instance: Instance | None, appeared: set[str]
-) -> None:
+_Effect = Callable[[Observation, dict, dict, set], None]
+"""One prediction atom's change, applied to a forecast being built: ``(current, features, sensors, appeared)``."""
+
+_Check = Callable[[Observation, Observation], bool]
+"""Whether one prediction atom holds on a (before, after) pair."""
+
+
+def _check(atom: Prediction) -> _Check:
+    """:func:`~sbl_engine.semantics.prediction_holds` for ``atom``, its operator looked up once."""
+    name, op = atom.feature, atom.op
+    if op is Op.PRESENT:
+        return lambda before, after: is_present(name, after)
+    if op is Op.ABSENT:
+        return lambda before, after: not is_present(name, after)
+    family, relation, value = op.family, _RELATIONS[op.relation], atom.value
+    if value is None:
+        return lambda before, after: relation(attribute(name, family, after), attribute(name, family, before))
+    return lambda before, after: relation(attribute(name, family, after), value)
+
+
+def _effect(atom: Prediction, instance: Instance | None) -> _Effect:
+    """What ``atom`` does to a forecast, the magnitudes taken from ``instance`` once.
+
+    The effect is called with the observation the action starts from and the
+    forecast being built (``features``, ``sensors``: changed in place), and adds
+    to ``appeared`` the names that appear (the module docstring gives the rules).
+    """
     name, op = atom.feature, atom.op
     if op is Op.ABSENT:
-        features.pop(name, None)
-        sensors.pop(name, None)
-        return
+
+        def vanish(current: Observation, features: dict, sensors: dict, appeared: set) -> None:
+            features.pop(name, None)
+            sensors.pop(name, None)
+
+        return vanish
     if op is Op.PRESENT:
-        if name not in features and name not in sensors:
-            _appear(name, features, sensors, instance)
-            appeared.add(name)
-        return
-    if (name not in features and name not in sensors) or (name in sensors and op.family != "size"):
-        return
-    relation = op.relation
+
+        def appear(current: Observation, features: dict, sensors: dict, appeared: set) -> None:
+            if name not in features and name not in sensors:
+                _appear(name, features, sensors, instance)
+                appeared.add(name)
+
+        return appear
+    family, relation = op.family, op.relation
+    index, is_size = _INDEX[family], family == "size"
     if atom.value is None:
-        base = (
-            attribute(name, op.family, current)
-            if is_present(name, current)
-            else _get(name, op.family, features, sensors)
-        )
-        value: Value = base + _step(relation, _delta(name, op.family, instance))  # type: ignore[arg-type]
+        step: Value | None = _step(relation, _delta(name, family, instance))
+        target: Value = 0
     else:
-        value = _target(relation, atom.value, _seen_after(name, op.family, instance))  # type: ignore[arg-type]
-    if op.family == "size":
-        value = max(0, value)
-    if name in sensors:
-        sensors[name] = value
-    else:
-        features[name][_INDEX[op.family]] = value
+        step, target = None, _target(relation, atom.value, _seen_after(name, family, instance))
+
+    def change(current: Observation, features: dict, sensors: dict, appeared: set) -> None:
+        in_features = name in features
+        if not in_features and (name not in sensors or not is_size):
+            return
+        if step is None:
+            value = target
+        elif is_present(name, current):
+            value = attribute(name, family, current) + step
+        else:
+            value = _get(name, family, features, sensors) + step
+        if is_size:
+            value = max(0, value)
+        if in_features:
+            features[name][index] = value
+        else:
+            sensors[name] = value
+
+    return change
 
 
 def _get(name: str, family: str, features: dict, sensors: dict) -> Value:
