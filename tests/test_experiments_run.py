@@ -97,3 +97,17 @@ def test_vision_only_sets_learn_no_rule_about_the_range():
     result = run_learning("box", "H", seed=1, max_actions=30)
     assert result.rules > 0
     assert all("Range" not in rule.conditions.features() | rule.predictions.features() for rule in result.agent.rules)
+
+
+def test_a_model_taken_elsewhere_calls_the_colours_by_the_names_it_learned():
+    model = run_learning("box", "A", seed=0, max_actions=30).model()
+    named = [(feature.name, feature.rgb) for feature in model.learner.environment.features]
+    assert len(named) >= 3
+    fresh = environment_for("box", PRESETS["A"], 104)
+    fresh.observe()
+    assert [(f.name, f.rgb) for f in fresh.state().features] != named[: len(fresh.state().features)]
+    elsewhere = run_learning("box", "A", seed=104, max_actions=2, goal="red-blue", resume=model)
+    remembered = [(feature.name, feature.rgb) for feature in elsewhere.environment.features]
+    assert remembered[: len(named)] == named
+    scene = dict(elsewhere.environment.goal_scenes)["red-blue"]
+    assert set(scene.features) <= dict(named).keys()

@@ -282,7 +282,9 @@ def run_learning(
         resume: a model to go on from: its rules, and its learner state when it carries one
             (``WorldModel.learner``; the agent then resumes its counters, random stream and goal).
             Unless the run is continued, the robot is put at the seed's pose all the same, and the
-            agent re-reads what it sees, as after being moved by hand.
+            agent re-reads what it sees, as after being moved by hand; the robot's perceptor is
+            given the features the model's robot had named (when the state carries its
+            environment), so that the rules' labels mean the same colours here.
         operator: who confirms or overrides each action; set E's scripted stand-in when the
             preset's selection is ``human`` and none is given.
         on_event: called with every event, as it happens.
@@ -306,9 +308,12 @@ def run_learning(
         raise ModelError("max_actions and goal_after must not be negative")
     start = time.perf_counter()
     robot = environment_for(world, chosen, seed)
-    saved = resume.learner.environment if continue_run and resume is not None and resume.learner else None
+    remembered = resume.learner.environment if resume is not None and resume.learner else None
+    saved = remembered if continue_run else None
     if saved is not None:
         robot.restore(saved)
+    elif remembered is not None:
+        robot.remember(remembered.features)
     target, scene = _goal(robot, goal)
     if operator is None and chosen.selection == "human":
         operator = scripted_operator(seed)

@@ -362,6 +362,7 @@ class Agent:
             matcher=self._matcher,
             settings=self._planner,
             avoid=frozenset(self._failed),
+            experience=self._learner.experience or (),
         )
         if result.plan is None or not result.plan.steps:
             self._plan_failed = (fingerprint, before)

@@ -50,6 +50,7 @@ from sbl_rules import Observation, Rule
 from sbl_rules.learning import PlanStep
 
 from .goals import Goal, GoalScene, SceneMatcher, ToleranceMatcher
+from .magnitudes import NearestInstances
 from .prediction import Forecaster, Instance, own_instance
 
 __all__ = [
@@ -90,13 +91,26 @@ class PlannerSettings:
         max_length: the longest plan considered.
         abstract: use abstract rules (section VI.G) as well as prediction rules.
         uncertainty_cost: what a plan pays for each uncertain feature it counts on to match a goal scene.
+        magnitudes: where a forecast's magnitudes come from: ``"last"``, each rule's last
+            successful instance (the paper's record; every attribute no prediction names
+            stays as it was), or ``"nearest"``, the remembered instance of the action most
+            like the state, when the search is given the learner's experience
+            (:mod:`.magnitudes`).
     """
 
     budget: int = 600
     max_length: int = 30
     abstract: bool = True
     uncertainty_cost: float = 1.0
+    magnitudes: str = "last"
 
+    def __post_init__(self) -> None:
+        if self.magnitudes not in MAGNITUDES:
+            raise ValueError(f"unknown magnitudes {self.magnitudes!r}: expected one of {list(MAGNITUDES)}")
+
+
+MAGNITUDES = ("last", "nearest")
+"""Where the planner's forecasts take their magnitudes from (:attr:`PlannerSettings.magnitudes`)."""
 
 DEFAULT_SETTINGS = PlannerSettings()
 """The default bounds of the search."""
@@ -185,7 +199,7 @@ def _successors(
         concrete = index.select(action, view)
         transitions = index.select(action, view, abstract=True) if abstract else []
         seen: set[_Key] = {key}
-        for rules, expected, doubtful in forecaster.outcomes(node, concrete, transitions):
+        for rules, expected, doubtful in forecaster.outcomes(node, concrete, transitions, action):
             ids = tuple(rule.id for rule in rules)
             reached = (expected, uncertain & (expected.features.keys() | expected.sensors.keys()) | doubtful)
             if reached in seen or (node, ids) in avoid:
@@ -227,17 +241,20 @@ def search(
     matcher: SceneMatcher | None = None,
     settings: PlannerSettings = DEFAULT_SETTINGS,
     avoid: Collection[Transition] = (),
+    experience: Iterable[tuple[Observation, str, Observation]] = (),
 ) -> SearchResult:
     """Search for a plan from ``start`` to ``goal`` with ``rules`` (a rule store, a model or rules).
 
     ``avoid`` lists transitions known to fail: a step whose rules are those ids
-    is not taken from that observation.
+    is not taken from that observation. ``experience`` (before, action, after)
+    gives the magnitudes when ``settings.magnitudes`` is ``"nearest"``.
     """
     index = _index(rules)
     target = _Target(goal, matcher if matcher is not None else ToleranceMatcher(), settings.uncertainty_cost)
     if goal.reached(start, target.matcher):
         return SearchResult(Plan(()), 0)
-    forecaster = Forecaster(_Instances(index))
+    nearest = NearestInstances(experience) if settings.magnitudes == "nearest" else None
+    forecaster = Forecaster(_Instances(index), nearest if nearest else None)
     root: _Key = (start, frozenset())
     best: dict[_Key, int] = {root: 0}
     parent: dict[_Key, tuple[_Key, PlanStep]] = {}
@@ -282,6 +299,9 @@ def find_plan(
     matcher: SceneMatcher | None = None,
     settings: PlannerSettings = DEFAULT_SETTINGS,
     avoid: Collection[Transition] = (),
+    experience: Iterable[tuple[Observation, str, Observation]] = (),
 ) -> Plan | None:
     """The plan :func:`search` finds, or ``None``."""
-    return search(rules, start, goal, actions, matcher=matcher, settings=settings, avoid=avoid).plan
+    return search(
+        rules, start, goal, actions, matcher=matcher, settings=settings, avoid=avoid, experience=experience
+    ).plan

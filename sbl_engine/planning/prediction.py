@@ -52,6 +52,8 @@ from sbl_rules.ast import Value
 from sbl_rules.ops import Op
 from sbl_rules.walkers import nnf
 
+from .magnitudes import NearestInstances, carry
+
 __all__ = [
     "MAX_ALTERNATIVES",
     "MAX_COMBINATIONS",
@@ -170,8 +172,11 @@ class Forecaster:
     The rules must not change while a forecaster is in use.
     """
 
-    def __init__(self, instance_of: InstanceOf = own_instance) -> None:
+    def __init__(self, instance_of: InstanceOf = own_instance, nearest: NearestInstances | None = None) -> None:
         self._instance_of = instance_of
+        self._nearest = nearest
+        self._near_effects: dict[tuple[str, int, int], list[_Effect]] = {}
+        self._named: dict[tuple[str, int], frozenset[tuple[str, int]]] = {}
         self._plans: dict[str, tuple[Instance | None, list[list[Prediction]], frozenset[str]]] = {}
         self._effects: dict[str, list[list[_Effect]]] = {}
         self._checks: dict[str, list[list[_Check]]] = {}
@@ -215,24 +220,27 @@ class Forecaster:
         return found
 
     def outcomes(
-        self, observation: Observation, concrete: Sequence[Rule], transitions: Sequence[Rule]
+        self, observation: Observation, concrete: Sequence[Rule], transitions: Sequence[Rule], action: str = ""
     ) -> list[Outcome]:
-        """The forecasts of an action from ``observation``, the preferred first, at most :data:`MAX_OUTCOMES`.
+        """The forecasts of ``action`` from ``observation``, the preferred first, at most :data:`MAX_OUTCOMES`.
 
         One for each way the prediction rules ``concrete`` can come true together
         (when there are any), then one per abstract rule of ``transitions``
-        applied on top of the preferred way (unless it changes nothing).
+        applied on top of the preferred way (unless it changes nothing). With
+        remembered instances (``nearest``), the magnitudes come from the
+        instance of ``action`` most like ``observation`` (:mod:`.magnitudes`).
         """
         results: list[Outcome] = []
         seen: set[tuple[Observation, frozenset[str]]] = set()
-        bases = self._combinations(observation, concrete) if concrete else [({}, {}, set(), {})]
+        near = self._nearest.nearest(action, observation) if self._nearest is not None and action else None
+        bases = self._combinations(observation, concrete, near) if concrete else [({}, {}, set(), {})]
         for features, sensors, appeared, doubts in bases:
             if concrete:
                 predicted = self._observation(features, sensors)
                 self._add(results, seen, (tuple(concrete), predicted, _uncertain(predicted, appeared, doubts.values())))
         features, sensors, appeared, doubts = bases[0]
         for extra in transitions:
-            outcome = self._on_top(observation, concrete, extra, features, sensors, appeared, doubts)
+            outcome = self._on_top(observation, concrete, extra, features, sensors, appeared, doubts, near)
             if outcome is not None:
                 self._add(results, seen, outcome)
         return results
@@ -244,16 +252,53 @@ class Forecaster:
             seen.add(key)
             results.append(outcome)
 
-    def _combinations(self, observation: Observation, rules: Sequence[Rule]) -> list[tuple[dict, dict, set, dict]]:
-        effects = [self._way_effects(rule) or [[]] for rule in rules]
+    def _effects_for(self, rule: Rule, way: int, near: tuple[int, Instance] | None) -> list[_Effect]:
+        """The effects of ``rule``'s way ``way``, its magnitudes from the instance ``near`` when the way
+        held on it, else from the rule's own instance."""
+        effects = self._way_effects(rule)
+        if not effects:
+            return []
+        if near is None:
+            return effects[way]
+        key = (rule.id, way, near[0])
+        found = self._near_effects.get(key)
+        if found is None:
+            before, after = near[1]
+            if all(check(before, after) for check in self._checks[rule.id][way]):
+                found = [_effect(atom, near[1]) for atom in self._plan(rule)[1][way]]
+            else:
+                found = effects[way]
+            self._near_effects[key] = found
+        return found
+
+    def _named_by(self, rule: Rule, way: int) -> frozenset[tuple[str, int]]:
+        """The attributes that ``rule``'s way ``way`` sets: (name, attribute index)."""
+        key = (rule.id, way)
+        found = self._named.get(key)
+        if found is None:
+            ways = self._plan(rule)[1]
+            atoms = ways[way] if ways else []
+            found = frozenset((atom.feature, _INDEX[atom.op.family]) for atom in atoms if not atom.op.is_presence)
+            self._named[key] = found
+        return found
+
+    def _combinations(
+        self, observation: Observation, rules: Sequence[Rule], near: tuple[int, Instance] | None = None
+    ) -> list[tuple[dict, dict, set, dict]]:
+        sizes = [len(self._way_effects(rule)) or 1 for rule in rules]
         bases = []
         made: set[tuple] = set()
-        for pick in _cheapest_picks([len(way) for way in effects], MAX_COMBINATIONS * 2):
+        for pick in _cheapest_picks(sizes, MAX_COMBINATIONS * 2):
             features = {name: list(state) for name, state in observation.features.items()}
             sensors, appeared = dict(observation.sensors), set[str]()
-            for choices, index in zip(effects, pick, strict=True):
-                for effect in choices[index]:
+            for rule, index in zip(rules, pick, strict=True):
+                for effect in self._effects_for(rule, index, near):
                     effect(observation, features, sensors, appeared)
+            if near is not None:
+                named = frozenset().union(
+                    *(self._named_by(rule, index) for rule, index in zip(rules, pick, strict=True))
+                )
+                carry(observation, features, sensors, near[1], named)
             predicted = self._observation(features, sensors)
             key = (predicted, frozenset(appeared))
             if key in made:
@@ -277,6 +322,7 @@ class Forecaster:
         sensors: dict,
         appeared: set,
         doubts: dict,
+        near: tuple[int, Instance] | None = None,
     ) -> Outcome | None:
         more_features = (
             {name: state[:] for name, state in features.items()}
@@ -286,8 +332,7 @@ class Forecaster:
         more_sensors = dict(sensors) if concrete else dict(observation.sensors)
         more_appeared = set(appeared)
         touched = self._plan(extra)[2]
-        ways = self._way_effects(extra)
-        for effect in ways[0] if ways else []:
+        for effect in self._effects_for(extra, 0, near):
             effect(observation, more_features, more_sensors, more_appeared)
         if concrete and more_features == features and more_sensors == sensors:
             return None

@@ -23,7 +23,7 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -223,6 +223,19 @@ class RobotEnvironment:
         self.perceptor.restore(tuple(Prototype(f.name, f.colour, f.rgb, colour_alias(f.rgb)) for f in state.features))
         self._observation = state.observation
         self._goals = dict(state.goal_scenes)
+
+    def remember(self, features: Sequence[RememberedFeature]) -> None:
+        """Give the perceptor the features a learner named before, as a saved model remembers them.
+
+        Labels are dynamic (``OBJ1`` is the first colour seen), so a model's
+        rules speak of the colours its own robot named; a robot that goes on
+        from the model somewhere else must call the same colours by the same
+        names, and name only new ones anew. What was perceived here so far
+        (the current observation, the goal scenes) is perceived again.
+        """
+        self.perceptor.restore(tuple(Prototype(f.name, f.colour, f.rgb, colour_alias(f.rgb)) for f in features))
+        self._observation = None
+        self._goals.clear()
 
     def _perceive(self, image: np.ndarray, reading: int) -> Observation:
         return self.perceptor.perceive(image, {RANGE_SENSOR: reading})
