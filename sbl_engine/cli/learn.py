@@ -46,6 +46,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     """Add ``learn`` to the ``sbl`` parser."""
     from sbl_engine.experiments.checkpoint import DEFAULT_EVERY
     from sbl_engine.experiments.presets import PRESETS
+    from sbl_engine.planning.planner import MAGNITUDES
 
     parser = subparsers.add_parser(
         "learn",
@@ -84,6 +85,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     )
     parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model, exactly where it stopped")
     parser.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")
+    parser.add_argument(
+        "--magnitudes",
+        choices=MAGNITUDES,
+        default="last",
+        help="where the planner's forecasts take magnitudes from: each rule's last success (default) "
+        "or the remembered instance most like the state",
+    )
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.set_defaults(handler=learn)
 
@@ -92,6 +100,7 @@ def learn(args: argparse.Namespace) -> int:
     """Run ``sbl learn``; returns the exit status."""
     from sbl_engine.experiments.checkpoint import DEFAULT_EVERY, EXIT_STATUS, Checkpointer
     from sbl_engine.experiments.run import run_learning
+    from sbl_engine.planning.planner import PlannerSettings
     from sbl_rules.io.formats import load_model
 
     if args.checkpoint_every is not None and args.out is None:
@@ -119,6 +128,7 @@ def learn(args: argparse.Namespace) -> int:
             on_event=on_event,
             continue_run=resume is not None,
             checkpoint=checkpointer,
+            planner=PlannerSettings(magnitudes=args.magnitudes),
         )
         checkpointer.save(result.model(), result.actions)
     summary = result.summary()

@@ -31,6 +31,7 @@ from sbl_engine.learner import Agent, Event, GoalReached, Operator, PlanFound, S
 from sbl_engine.learner.acting import ActionContext
 from sbl_engine.learner.surprise import Significance
 from sbl_engine.planning.goals import GoalScene
+from sbl_engine.planning.planner import PlannerSettings
 from sbl_engine.robot import RobotEnvironment
 from sbl_engine.robot.adapter import RANGE_SENSOR, generator_state, numpy_state
 from sbl_engine.robot.goals import sees_goal
@@ -269,6 +270,7 @@ def run_learning(
     *,
     continue_run: bool = False,
     checkpoint: CheckpointHook | None = None,
+    planner: PlannerSettings | None = None,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -298,6 +300,8 @@ def run_learning(
             checkpoints with the same arguments ends exactly as it would have without stopping.
         checkpoint: offered the model after every action (:data:`CheckpointHook`); returning
             ``True`` stops the run there (``RunResult.interrupted``).
+        planner: the planner's settings (the agent's defaults when ``None``); not saved, so a
+            resumed run must be given the same.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -326,6 +330,8 @@ def run_learning(
     }
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)
+    if planner is not None:
+        settings["planner"] = planner
     if resume is not None and resume.learner is not None:
         agent = Agent.resume(resume, None, robot, **settings)
         if saved is None:

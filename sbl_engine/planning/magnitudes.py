@@ -44,12 +44,18 @@ FEATURE_MISMATCH = 2.0
 Instance = tuple[Observation, Observation]
 
 
-def distance(first: Observation, second: Observation) -> float:
+def distance(first: Observation, second: Observation, bound: float = math.inf) -> float:
     """How unlike two observations are: for each feature in both, the size's log ratio and the
     centroid's offset in 80-pixel steps; :data:`FEATURE_MISMATCH` for each feature in one only;
-    each sensor's difference in 50 counts."""
+    each sensor's difference in 50 counts.
+
+    Once the sum reaches ``bound`` it is returned as it stands (some value at least ``bound``):
+    a search for the nearest need not finish adding up a candidate that has lost.
+    """
     total = 0.0
     for name, state in first.features.items():
+        if total >= bound:
+            return total
         other = second.feature(name)
         if other is None:
             total += FEATURE_MISMATCH
@@ -88,7 +94,7 @@ class NearestInstances:
         best: tuple[int, Instance] | None = None
         best_distance = math.inf
         for index in range(len(instances) - 1, -1, -1):
-            gap = distance(observation, instances[index][0])
+            gap = distance(observation, instances[index][0], best_distance)
             if gap < best_distance:
                 best, best_distance = (index, instances[index]), gap
         self._found[key] = best
