@@ -24,7 +24,7 @@ from .errors import (
 )
 from .io import dumps_json, dumps_yaml, load_model, loads_json, loads_yaml, save_model
 from .learning import LearnerState, PlanStep
-from .model import DEFAULT_PRIORITY, FORMAT_VERSION, ModelIssue, Provenance, Rule, WorldModel, model_issues
+from .model import DEFAULT_PRIORITY, FORMAT_VERSION, Branch, ModelIssue, Provenance, Rule, WorldModel, model_issues
 from .notation import (
     dumps_sbl,
     format_clause,
@@ -49,6 +49,7 @@ __all__ = [
     "TRUE",
     "And",
     "Atom",
+    "Branch",
     "Clause",
     "ClauseDepthError",
     "ClauseKindError",

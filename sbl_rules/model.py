@@ -6,6 +6,11 @@ abstract rule (used by the planner only) and the pair it was abstracted from,
 whether it is flagged for further exploration (section VII.I), and its last
 successful instance ("before past" and "after past").
 
+A rule may be *probabilistic* (section VIII, where the sensors cannot
+disambiguate): it carries alternative predictions, :class:`Branch` es, each
+with the number of outcomes it described, and its ``predictions`` are their
+disjunction, so every identity of eqs. 4-10 applies to that disjunction.
+
 A :class:`WorldModel` is the set of rules with the actions and operator
 priority they were learned with and where they came from. Its invariants are
 checked on construction by :func:`model_issues`, which loaders also call to
@@ -24,7 +29,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, NamedTuple
 
 from ._version import __version__
-from .ast import Clause, check_name
+from .ast import Clause, Or, check_name
 from .errors import ModelError
 from .observation import Observation
 from .ops import Op
@@ -35,6 +40,8 @@ if TYPE_CHECKING:
 __all__ = [
     "DEFAULT_PRIORITY",
     "FORMAT_VERSION",
+    "MIN_BRANCHES",
+    "Branch",
     "ModelIssue",
     "Provenance",
     "Rule",
@@ -50,6 +57,9 @@ FORMAT_VERSION = 1
 DEFAULT_PRIORITY: tuple[Op, ...] = (Op.PRESENT, Op.ABSENT, Op.X_GT, Op.X_LT, Op.GT, Op.LT, Op.EQ)
 """The operator priority of the paper's set A (Table 1)."""
 
+MIN_BRANCHES = 2
+"""The fewest branches a probabilistic rule carries: it has alternatives."""
+
 _RULE_ID = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*\Z")
 
 
@@ -62,6 +72,25 @@ def check_rule_id(rule_id: object) -> str:
     if not isinstance(rule_id, str) or not _RULE_ID.match(rule_id):
         raise ModelError(f"invalid rule id {rule_id!r}: expected e.g. 3, 1.2 or R7")
     return rule_id
+
+
+@dataclass(frozen=True, slots=True)
+class Branch:
+    """One alternative outcome of a probabilistic rule: a prediction clause and how often it happened.
+
+    Attributes:
+        prediction: what happens after the action in this branch.
+        count: the outcomes of the rule's trials that this branch described (at least 1).
+    """
+
+    prediction: Clause
+    count: int = 1
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.prediction, Clause) or self.prediction.kind == "condition":
+            raise ModelError("a branch's prediction must be a prediction clause")
+        if not isinstance(self.count, int) or isinstance(self.count, bool) or self.count < 1:
+            raise ModelError(f"a branch's count must be a positive integer, not {self.count!r}")
 
 
 @dataclass(frozen=True, slots=True)
@@ -79,6 +108,10 @@ class Rule:
         explore: flagged for further exploration (predictions only ``~ % = >= <=``).
         before_past: the observation before the last successful application.
         after_past: the observation after the last successful application.
+        branches: for a probabilistic rule, its alternative outcomes with their counts
+            (at least :data:`MIN_BRANCHES`); ``predictions`` is then exactly their
+            disjunction and the first branch is what the rule predicted before it
+            became probabilistic (:attr:`base_predictions`). Empty for every other rule.
     """
 
     id: str
@@ -91,6 +124,7 @@ class Rule:
     explore: bool = False
     before_past: Observation | None = None
     after_past: Observation | None = None
+    branches: tuple[Branch, ...] = ()
 
     def __post_init__(self) -> None:
         check_rule_id(self.id)
@@ -117,6 +151,23 @@ class Rule:
                 raise ModelError(f"rule {self.id}: {name} must be an Observation")
         if (self.before_past is None) != (self.after_past is None):
             raise ModelError(f"rule {self.id}: before_past and after_past go together")
+        if self.branches:
+            self._check_branches()
+
+    def _check_branches(self) -> None:
+        if not isinstance(self.branches, tuple):
+            object.__setattr__(self, "branches", tuple(self.branches))
+        if not all(isinstance(branch, Branch) for branch in self.branches):
+            raise ModelError(f"rule {self.id}: branches must be Branch es")
+        if len(self.branches) < MIN_BRANCHES:
+            raise ModelError(f"rule {self.id}: a probabilistic rule has at least {MIN_BRANCHES} branches")
+        if self.abstract:
+            raise ModelError(f"rule {self.id}: an abstract rule has no branches")
+        clauses = [branch.prediction for branch in self.branches]
+        if len(set(clauses)) != len(clauses):
+            raise ModelError(f"rule {self.id}: two branches predict the same")
+        if self.predictions != Or(*clauses):
+            raise ModelError(f"rule {self.id}: the predictions must be the disjunction of the branches")
 
     def __str__(self) -> str:
         from .notation import format_rule
@@ -127,6 +178,26 @@ class Rule:
     def has_instance(self) -> bool:
         """True when the last successful instance is recorded."""
         return self.before_past is not None
+
+    @property
+    def base_predictions(self) -> Clause:
+        """What the complementary-pair identities are about: the first branch, or the predictions.
+
+        A rule of a split pair that became probabilistic keeps, as its first
+        branch, the prediction its pair was split on, so the pair still
+        predicts exact complements there (:mod:`sbl_engine.prover.theorems`).
+        """
+        return self.branches[0].prediction if self.branches else self.predictions
+
+    @property
+    def trials(self) -> int:
+        """The outcomes the branches counted (0 for a rule without branches)."""
+        return sum(branch.count for branch in self.branches)
+
+    def frequencies(self) -> tuple[float, ...]:
+        """Each branch's observed frequency, ``count / trials``, in branch order."""
+        total = self.trials
+        return tuple(branch.count / total for branch in self.branches)
 
 
 @dataclass(frozen=True, slots=True)

@@ -27,10 +27,13 @@ def prediction_difference(first: Rule, second: Rule) -> Clause | None:
 
     ``first`` predicts ``P1 ∨ ¬P2`` and ``second`` ``¬P1 ∧ P2``; ``P2`` is the
     negated disjunct of ``first`` whose conjuncts ``second`` predicts. ``None``
-    when there is none (the split created no new prediction).
+    when there is none (the split created no new prediction). A probabilistic
+    rule is read by its first branch, what the pair was split on
+    (:attr:`~sbl_rules.model.Rule.base_predictions`).
     """
-    predicted = set(conjuncts(second.predictions))
-    parts = [d.arg for d in disjuncts(first.predictions) if isinstance(d, Not) and set(conjuncts(d.arg)) <= predicted]
+    predicted = set(conjuncts(second.base_predictions))
+    kept = disjuncts(first.base_predictions)
+    parts = [d.arg for d in kept if isinstance(d, Not) and set(conjuncts(d.arg)) <= predicted]
     return And(*parts) if parts else None
 
 

@@ -16,6 +16,7 @@ See ``docs/testing.md`` for the full list with examples.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 from hypothesis import strategies as st
 
@@ -30,7 +31,7 @@ from .learning import (
     PlanStep,
     RememberedFeature,
 )
-from .model import FORMAT_VERSION, Provenance, Rule, WorldModel
+from .model import FORMAT_VERSION, Branch, Provenance, Rule, WorldModel
 from .observation import FeatureState, Observation
 from .ops import Op
 from .pairs import abstract
@@ -55,6 +56,9 @@ __all__ = [
     "plan_steps",
     "prediction_clauses",
     "predictions",
+    "probabilistic",
+    "probabilistic_rules",
+    "probabilistic_world_models",
     "rule_ids",
     "rules",
     "values",
@@ -177,6 +181,43 @@ def complementary_pairs(draw: st.DrawFn, ids: tuple[str, str] = ("1.1", "1.2")) 
     first = Rule(ids[0], And(c1, c2), action, Or(p1, Not(p2)), complement=ids[1])
     second = Rule(ids[1], And(c1, Not(c2)), action, And(Not(p1), p2), complement=ids[0])
     return first, second
+
+
+@st.composite
+def probabilistic(draw: st.DrawFn, rule: Rule, max_extra: int = 3) -> Rule:
+    """``rule`` made probabilistic: its predictions as the first branch and 1 to ``max_extra`` more, with counts.
+
+    Its predictions become the disjunction of the branches (section VIII); its
+    id, conditions, complement and instance stay.
+    """
+    extra = draw(
+        st.lists(
+            prediction_clauses(max_leaves=2).filter(lambda clause: clause != rule.predictions),
+            min_size=1,
+            max_size=max_extra,
+            unique=True,
+        )
+    )
+    clauses = (rule.predictions, *extra)
+    counts = draw(st.lists(st.integers(1, 50), min_size=len(clauses), max_size=len(clauses)))
+    branches = tuple(Branch(clause, count) for clause, count in zip(clauses, counts, strict=True))
+    return replace(rule, predictions=Or(*clauses), branches=branches)
+
+
+@st.composite
+def probabilistic_rules(draw: st.DrawFn, rule_id: str | None = None, with_instance: bool | None = None) -> Rule:
+    """A plain rule made :func:`probabilistic`."""
+    return draw(probabilistic(draw(rules(rule_id=rule_id, with_instance=with_instance))))
+
+
+@st.composite
+def probabilistic_world_models(draw: st.DrawFn, max_rules: int = 6) -> WorldModel:
+    """A :func:`world_models` model in which some prediction rules are :func:`probabilistic`."""
+    model = draw(world_models(max_rules=max_rules))
+    changed = tuple(
+        draw(probabilistic(rule)) if not rule.abstract and draw(st.booleans()) else rule for rule in model.rules
+    )
+    return replace(model, rules=changed)
 
 
 def abstract_rule(pair: tuple[Rule, Rule], rule_id: str = "A1") -> Rule | None:

@@ -25,7 +25,9 @@ action N, checkpoint saved to MODEL``) and the exit status is 130 or 143.
 ``--resume`` goes on from such a model exactly where it stopped: the robot is
 restored, and ``--max-actions`` and ``--goal-after`` count the whole life's
 actions, so that the same command line with ``--resume`` ends as the run
-would have ended without stopping. Bad arguments exit 2 with a message.
+would have ended without stopping. ``--branching`` turns on probabilistic rules
+(section VIII, ``Agent(branching=Branching())``); a resumed run needs it again.
+Bad arguments exit 2 with a message.
 """
 
 from __future__ import annotations
@@ -34,10 +36,14 @@ import argparse
 import json
 import sys
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
 
 from .arguments import count
+
+if TYPE_CHECKING:
+    from sbl_engine.learner.branching import Branching
 
 __all__ = ["learn", "register"]
 
@@ -85,6 +91,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model, exactly where it stopped")
     parser.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
+    parser.add_argument(
+        "--branching",
+        action="store_true",
+        help="probabilistic rules where no reason explains a surprise (give it again with --resume)",
+    )
     parser.set_defaults(handler=learn)
 
 
@@ -119,6 +130,7 @@ def learn(args: argparse.Namespace) -> int:
             on_event=on_event,
             continue_run=resume is not None,
             checkpoint=checkpointer,
+            branching=_branching() if args.branching else None,
         )
         checkpointer.save(result.model(), result.actions)
     summary = result.summary()
@@ -131,6 +143,12 @@ def learn(args: argparse.Namespace) -> int:
     saved = f"checkpoint saved to {args.out}" if args.out is not None else "nothing saved (no --out)"
     print(f"sbl learn: interrupted at action {result.actions}, {saved}", file=sys.stderr)
     return EXIT_STATUS[checkpointer.signal]
+
+
+def _branching() -> Branching:
+    from sbl_engine.learner.branching import Branching
+
+    return Branching()
 
 
 def _console() -> Callable[..., str]:

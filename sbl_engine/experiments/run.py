@@ -29,6 +29,7 @@ import numpy as np
 
 from sbl_engine.learner import Agent, Event, GoalReached, Operator, PlanFound, Surprise
 from sbl_engine.learner.acting import ActionContext
+from sbl_engine.learner.branching import Branching
 from sbl_engine.learner.surprise import Significance
 from sbl_engine.planning.goals import GoalScene
 from sbl_engine.robot import RobotEnvironment
@@ -269,6 +270,7 @@ def run_learning(
     *,
     continue_run: bool = False,
     checkpoint: CheckpointHook | None = None,
+    branching: Branching | None = None,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -296,6 +298,8 @@ def run_learning(
             checkpoints with the same arguments ends exactly as it would have without stopping.
         checkpoint: offered the model after every action (:data:`CheckpointHook`); returning
             ``True`` stops the run there (``RunResult.interrupted``).
+        branching: probabilistic branching (``Agent(branching=...)``, section VIII); ``None``
+            (default) is the paper's learner. A continued run needs the same setting.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -319,6 +323,8 @@ def run_learning(
         "operator": operator,
         "significance": robot_significance(robot),
     }
+    if branching is not None:
+        settings["branching"] = branching
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)
     if resume is not None and resume.learner is not None:

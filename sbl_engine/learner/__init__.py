@@ -7,6 +7,7 @@
 * :mod:`.splitting` — rule splitting (VI.E, eqs. 5, 6);
 * :mod:`.refinement` — rule refinement (VI.F, eqs. 7-10);
 * :mod:`.abstraction` — rule abstraction (VI.G);
+* :mod:`.branching` — probabilistic rules where no reason explains a surprise (VIII);
 * :mod:`.cycle` — one learning cycle (lines 14, 18-31 of Algorithm 1);
 * :mod:`.acting` — action selection: exploration, the plan, an operator;
 * :mod:`.agent` — the loop of Algorithm 1 with goals and planning;
@@ -15,6 +16,7 @@
 
 from .acting import ActionContext, Operator, console_operator
 from .agent import Agent, Subscriber
+from .branching import Branching
 from .cycle import CycleOutcome, Learner
 from .events import (
     ActionChosen,
@@ -27,6 +29,7 @@ from .events import (
     PlanNotFound,
     PredictionSucceeded,
     RuleAbstracted,
+    RuleBranched,
     RuleCreated,
     RuleRefined,
     RuleSplit,
@@ -41,6 +44,7 @@ __all__ = [
     "ActionChosen",
     "ActionContext",
     "Agent",
+    "Branching",
     "Counters",
     "CycleOutcome",
     "Event",
@@ -55,6 +59,7 @@ __all__ = [
     "PlanNotFound",
     "PredictionSucceeded",
     "RuleAbstracted",
+    "RuleBranched",
     "RuleCreated",
     "RuleMemory",
     "RuleRefined",

@@ -39,6 +39,7 @@ from sbl_rules.ops import Op
 from ..planning.goals import Goal, GoalCondition, GoalScene, SceneMatcher, ToleranceMatcher, as_goal
 from ..planning.planner import DEFAULT_SETTINGS, Plan, PlannerSettings, PlanStep, Transition, search, settled
 from .acting import EXPLORATION, ActionContext, Operator, Pending, consult, explore
+from .branching import Branching
 from .cycle import Learner
 from .events import ActionChosen, Event, GoalReached, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Source, Surprise
 from .evidence import Experience
@@ -81,6 +82,9 @@ class Agent:
         reasons: how splitting and refinement choose their reason: ``"evidence"`` (default), the one
             the last :data:`~.evidence.CAPACITY` instances support best, or ``"first"``, the paper's
             first in priority order (:mod:`.evidence`).
+        branching: where no reason explains a surprise, the rule carries alternative
+            predictions with their counts instead (:mod:`.branching`, section VIII); ``None``
+            (default) is the paper's learner. Not saved: give it again to :meth:`resume`.
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -107,6 +111,7 @@ class Agent:
         detour: int = 3,
         significance: Significance = EXACT,
         reasons: str = "evidence",
+        branching: Branching | None = None,
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
@@ -126,6 +131,7 @@ class Agent:
             semantic_duplicates=semantic_duplicates,
             significance=significance,
             experience=Experience() if reasons == "evidence" else None,
+            branching=branching,
         )
         self._exploration, self._operator = exploration, operator
         self._matcher: SceneMatcher = matcher if matcher is not None else ToleranceMatcher()
@@ -165,7 +171,7 @@ class Agent:
         environment=world)``. The environment (required) must be restored to the
         pose it had; ``settings`` are the keyword arguments of the constructor
         that are not saved (exploration, operator, verify, matcher, planner,
-        semantic_duplicates, patience, detour, significance, reasons).
+        semantic_duplicates, patience, detour, significance, reasons, branching).
 
         Raises:
             ModelError: no state is given and the model carries none.
@@ -390,13 +396,19 @@ class Agent:
             reason = "surprise"
         elif not self._matcher(after, settled(done.expected, done.uncertain, after)):
             reason = "diverged"
-            self._failed = [*self._failed[-(FAILED_TRANSITIONS - 1) :], (before, done.rules)]
+            if not self._probabilistic(done):
+                self._failed = [*self._failed[-(FAILED_TRANSITIONS - 1) :], (before, done.rules)]
         elif not self._plan:
             reason = "finished"
         if reason is not None:
             self._plan = []
             self._publish(events, PlanAbandoned(step, reason))
             self._setback()
+
+    def _probabilistic(self, done: PlanStep) -> bool:
+        """Whether the step relied on a probabilistic rule: another of its branches may have
+        happened, so the step is replanned but not avoided."""
+        return any((rule := self._memory.get(rule_id)) is not None and rule.branches for rule_id in done.rules)
 
     def _setback(self) -> None:
         self._setbacks += 1

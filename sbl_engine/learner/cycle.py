@@ -26,12 +26,14 @@ from sbl_rules import Clause, Observation, Rule
 from sbl_rules.ops import Op
 
 from .abstraction import abstract_pair
+from .branching import Branching, add_branch, count_outcome, inseparable, make_probabilistic
 from .creation import candidates
 from .events import (
     Event,
     NoChange,
     PredictionSucceeded,
     RuleAbstracted,
+    RuleBranched,
     RuleCreated,
     RuleRefined,
     RuleSplit,
@@ -71,6 +73,8 @@ class Learner:
         experience: the recent instances that choose among reasons (:mod:`.evidence`); ``None``
             chooses as the paper does, the first reason in priority order. Each cycle records
             its instance in it.
+        branching: make a rule probabilistic where no reason explains its surprise
+            (:mod:`.branching`); ``None`` (default) leaves it unexplained, as the paper does.
     """
 
     def __init__(
@@ -83,8 +87,10 @@ class Learner:
         semantic_duplicates: bool = True,
         significance: Significance = EXACT,
         experience: Experience | None = None,
+        branching: Branching | None = None,
     ) -> None:
         self.memory = memory
+        self.branching = branching
         self.experience = experience
         self.priority = tuple(priority)
         self.next_rule_id = next_rule_id
@@ -109,7 +115,10 @@ class Learner:
                 continue
             self.counts["predictions"] += 1
             if validate(rule, before, after, self.significance):
-                self.memory.replace(record_success(rule, before, after))
+                succeeded = record_success(rule, before, after)
+                if rule.branches:
+                    succeeded = count_outcome(succeeded, before, after, self.significance)
+                self.memory.replace(succeeded)
                 events.append(PredictionSucceeded(step, rule.id))
                 continue
             surprised = True
@@ -156,21 +165,45 @@ class Learner:
         return self.memory.duplicate_of(rule, equivalent) is not None
 
     def _maintain(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
+        if rule.branches or self._inseparable(rule, before):
+            return self._unexplained(step, rule, before, after)
         if rule.complement is None:
             return self._split(step, rule, before, after)
         complement = self.memory.get(rule.complement)
         if complement is None:
+            return self._unexplained(step, rule, before, after)
+        return self._refine(step, rule, complement, before, after)
+
+    def _inseparable(self, rule: Rule, before: Observation) -> bool:
+        branching = self.branching
+        if branching is None or not branching.evidence:
+            return False
+        return inseparable(rule, before, self.priority, self.significance, self.experience, branching.min_evidence)
+
+    def _unexplained(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
+        """No reason explains the surprise: with branching on (or for a rule that is probabilistic
+        already, as a model may bring one), the outcome becomes a branch of the rule."""
+        branched = self._branched(rule, before, after) if self.branching is not None or rule.branches else None
+        if branched is None:
             self.counts["unexplained"] += 1
             return [SurpriseUnexplained(step, rule.id)]
-        return self._refine(step, rule, complement, before, after)
+        if self.verify:
+            _verify_branching(rule, branched, self.memory.get(rule.complement) if rule.complement else None)
+        self.memory.replace(branched)
+        return [RuleBranched(step, branched, branched.branches[-1].prediction, not rule.branches)]
+
+    def _branched(self, rule: Rule, before: Observation, after: Observation) -> Rule | None:
+        if rule.branches:
+            bound = (self.branching or Branching()).max_branches
+            return add_branch(rule, before, after, self.priority, self.significance, bound)
+        return make_probabilistic(rule, before, after, self.priority, self.significance)
 
     def _split(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
         result = split_on_surprise(
             rule, before, after, self.priority, self._peek_id(), self.significance, self.experience
         )
         if result is None:
-            self.counts["unexplained"] += 1
-            return [SurpriseUnexplained(step, rule.id)]
+            return self._unexplained(step, rule, before, after)
         if self.verify:
             _verify_split(rule, result.first, result.second, before, after)
         self._new_id()
@@ -187,8 +220,7 @@ class Learner:
             failed, complement, before, after, self.priority, self.significance, self.experience
         )
         if result is None:
-            self.counts["unexplained"] += 1
-            return [SurpriseUnexplained(step, failed.id)]
+            return self._unexplained(step, failed, before, after)
         if self.verify:
             _verify_refinement((failed, complement), (result.failed, result.complement), before, after)
         self.memory.replace(result.failed)
@@ -260,6 +292,15 @@ def _verify_refinement(old: tuple[Rule, Rule], new: tuple[Rule, Rule], before: O
     from sbl_engine.prover.theorems import refinement_identity
 
     refinement_identity(old, new, sensors=_sensors(before, after)).raise_if_violated()
+
+
+def _verify_branching(old: Rule, new: Rule, complement: Rule | None) -> None:
+    from sbl_engine.prover.theorems import branch_identity, pair_identity
+
+    sensors = _sensors(*(obs for obs in (new.before_past, new.after_past) if obs is not None))
+    branch_identity(old, new, sensors=sensors).raise_if_violated()
+    if complement is not None:
+        pair_identity(new, complement, sensors=sensors).raise_if_violated()
 
 
 def _verify_abstraction(pair: tuple[Rule, Rule], rule: Rule, before: Observation, after: Observation) -> None:

@@ -27,6 +27,7 @@ __all__ = [
     "PlanNotFound",
     "PredictionSucceeded",
     "RuleAbstracted",
+    "RuleBranched",
     "RuleCreated",
     "RuleRefined",
     "RuleSplit",
@@ -118,6 +119,19 @@ class RuleRefined:
 
 
 @dataclass(frozen=True, slots=True)
+class RuleBranched:
+    """A surprise no reason explains gave ``rule`` a new branch, ``branch`` (:mod:`.branching`).
+
+    ``new`` is true when the rule just became probabilistic (its old predictions are its first branch).
+    """
+
+    step: int
+    rule: Rule
+    branch: Clause
+    new: bool
+
+
+@dataclass(frozen=True, slots=True)
 class RuleAbstracted:
     """An abstract rule was inferred from a complementary pair (new, or replacing an older one)."""
 
@@ -183,6 +197,7 @@ Event = (
     | RuleSplit
     | RuleRefined
     | RuleAbstracted
+    | RuleBranched
     | PlanFound
     | PlanNotFound
     | PlanAbandoned

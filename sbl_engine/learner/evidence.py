@@ -34,7 +34,7 @@ from sbl_rules.ops import Op
 from .surprise import Significance, candidate_reasons, reason
 from .validation import validate
 
-__all__ = ["CAPACITY", "Experience", "Instance", "supported_reason"]
+__all__ = ["CAPACITY", "Experience", "Instance", "Support", "reason_support", "supported_reason"]
 
 CAPACITY = 200
 """How many recent instances the learner remembers."""
@@ -69,6 +69,45 @@ class Experience:
 class _Scored:
     condition: Condition
     score: int
+
+
+@dataclass(frozen=True, slots=True)
+class Support:
+    """How well the best reason for a surprise separates the rule's remembered instances.
+
+    Attributes:
+        reason: the best candidate reason, or ``None`` when no condition separates the two "before"s.
+        score: the remembered instances of the rule's region it classifies right.
+        region: the remembered instances of the rule's region.
+        held: how many of them the rule's predictions held on.
+    """
+
+    reason: Condition | None
+    score: int
+    region: int
+    held: int
+
+
+def reason_support(
+    rule: Rule,
+    past: Observation,
+    current: Observation,
+    priority: Sequence[Op],
+    significance: Significance,
+    experience: Experience,
+) -> Support:
+    """The reason :func:`supported_reason` chooses, with the evidence it rests on."""
+    region = experience.region(rule)
+    outcomes = [validate(rule, before, after, significance) for before, after in region]
+    befores = [before for before, _ in region]
+    best: _Scored | None = None
+    for candidate in candidate_reasons(past, current, priority, significance, befores):
+        score = sum(condition_holds(candidate, obs) == held for obs, held in zip(befores, outcomes, strict=True))
+        if best is None or score > best.score:
+            best = _Scored(candidate, score)
+    if best is None:
+        return Support(None, 0, len(region), sum(outcomes))
+    return Support(best.condition, best.score, len(region), sum(outcomes))
 
 
 def supported_reason(

@@ -19,11 +19,11 @@ from __future__ import annotations
 from dataclasses import replace
 
 from sbl_engine.semantics import attribute, evaluate, holds_on_pair, is_present, prediction_holds
-from sbl_rules import Observation, Prediction, Rule
+from sbl_rules import Clause, Observation, Prediction, Rule
 
 from .surprise import EXACT, Significance
 
-__all__ = ["noticeably_holds", "record_success", "validate"]
+__all__ = ["noticeably_holds", "predictions_hold", "record_success", "validate"]
 
 
 def noticeably_holds(atom: Prediction, before: Observation, after: Observation, significance: Significance) -> bool:
@@ -48,10 +48,21 @@ def noticeably_holds(atom: Prediction, before: Observation, after: Observation, 
 
 
 def validate(rule: Rule, before: Observation, after: Observation, significance: Significance = EXACT) -> bool:
-    """Whether ``rule``'s predictions hold on the (``before``, ``after``) pair."""
+    """Whether ``rule``'s predictions hold on the (``before``, ``after``) pair.
+
+    A probabilistic rule's predictions are the disjunction of its branches: it
+    is surprised only when no branch holds.
+    """
+    return predictions_hold(rule.predictions, before, after, significance)
+
+
+def predictions_hold(
+    predictions: Clause, before: Observation, after: Observation, significance: Significance = EXACT
+) -> bool:
+    """Whether the prediction clause holds on the (``before``, ``after``) pair, read as :func:`validate` reads it."""
     if significance == EXACT:
-        return holds_on_pair(rule.predictions, before, after)
-    return evaluate(rule.predictions, lambda atom: noticeably_holds(atom, before, after, significance))  # type: ignore[arg-type]
+        return holds_on_pair(predictions, before, after)
+    return evaluate(predictions, lambda atom: noticeably_holds(atom, before, after, significance))  # type: ignore[arg-type]
 
 
 def record_success(rule: Rule, before: Observation, after: Observation) -> Rule:

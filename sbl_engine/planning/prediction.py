@@ -28,7 +28,8 @@ the last successful instance, then plain disjuncts (``P1``) before negated ones
 (``¬P2``). The :class:`Forecaster` combines the ways of all matching rules,
 cheapest first, each applied in rule order, and puts each matching abstract
 rule on top of the preferred combination; the planner may pick any of these
-outcomes, and replans when the world picks another. An abstract rule has no
+outcomes, and replans when the world picks another. A probabilistic rule's ways
+are its branches, most frequent first. An abstract rule has no
 instance of its own; it uses that of the source rule whose instance satisfies
 the abstract predictions.
 
@@ -103,8 +104,13 @@ def alternatives(rule: Rule, instance: Instance | None, limit: int = MAX_ALTERNA
     Each is a conjunction of atoms from the predictions in disjunctive normal
     form; at an ``OR`` the disjunct that held on ``instance`` comes first, then
     plain disjuncts before negated ones (a split rule's ``P1`` before ``¬P2``).
-    At most ``limit`` are returned.
+    A probabilistic rule's ways are its branches', the most frequent branch
+    first (ties in branch order): the planner counts on the most likely
+    outcome and replans when another happens. At most ``limit`` are returned.
     """
+    if rule.branches:
+        likely = sorted(range(len(rule.branches)), key=lambda index: -rule.branches[index].count)
+        return [way for index in likely for way in _ways(rule.branches[index].prediction, instance, limit)][:limit]
     return _ways(rule.predictions, instance, limit)
 
 

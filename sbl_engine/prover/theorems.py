@@ -15,7 +15,18 @@ a counterexample the evaluator confirms:
   are the pair's intersection and its prediction their difference (Rule 5
   from Rules 1 and 3);
 * :func:`pair_identity`: a stored pair has disjoint conditions and exactly
-  complementary predictions.
+  complementary predictions;
+* :func:`branches_identity` and :func:`branch_identity` (section VIII): a
+  probabilistic rule predicts exactly the disjunction of its branches, its
+  first branch implies it, its last success satisfies it, and becoming
+  probabilistic or gaining a branch only adds alternatives and counts one
+  outcome.
+
+A probabilistic rule takes part in the pair identities by its first branch,
+what it predicted when its pair was split
+(:attr:`~sbl_rules.model.Rule.base_predictions`): the complement still predicts
+exactly its negation, and a refinement keeps every branch. For a rule without
+branches that is its predictions, so the identities are the paper's.
 
 :func:`check_model` proves every pair and abstract rule of a world model;
 :func:`model_problems` reports the failures as located problems for
@@ -27,6 +38,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
+from sbl_engine.semantics import holds_on_pair
 from sbl_rules import Not, Or, Problem, Rule, SblError, WorldModel
 
 from ..logic import intersection, prediction_difference
@@ -40,6 +52,9 @@ __all__ = [
     "Verdict",
     "abstraction_formula",
     "abstraction_identity",
+    "branch_identity",
+    "branches_formula",
+    "branches_identity",
     "check_model",
     "model_problems",
     "pair_formula",
@@ -57,7 +72,8 @@ class Verdict:
 
     Attributes:
         holds: True when every part of the identity is proved.
-        theorem: ``split_identity``, ``refinement_identity``, ``abstraction_identity`` or ``pair_identity``.
+        theorem: ``split_identity``, ``refinement_identity``, ``abstraction_identity``, ``pair_identity``,
+            ``branches_identity`` or ``branch_identity``.
         rule_ids: the rules the identity is about.
         counterexample: an observation (or pair) refuting it, confirmed by evaluation; ``None``
             when it holds or when a structural part (ids, action) fails.
@@ -147,7 +163,7 @@ def _pair_parts(first: Rule, second: Rule) -> list[_Part]:
     return [
         _Part(disjointness(first.conditions, second.conditions), f"the conditions of {_rules(first, second)} overlap"),
         _Part(
-            equivalence(first.predictions, Not(second.predictions)),
+            equivalence(first.base_predictions, Not(second.base_predictions)),
             f"the predictions of {_rules(first, second)} are not exact complements",
         ),
     ]
@@ -300,8 +316,84 @@ def pair_identity(first: Rule, second: Rule, *, sensors: Iterable[str] = ()) -> 
     return _judge("pair_identity", (first.id, second.id), structural, parts, sensors)
 
 
+def _branches_structure(rule: Rule) -> list[tuple[bool, str]]:
+    before, after = rule.before_past, rule.after_past
+    recorded = before is None or after is None or holds_on_pair(rule.predictions, before, after)
+    return [
+        (bool(rule.branches), f"rule {rule.id} has no branches"),
+        (all(branch.count >= 1 for branch in rule.branches), f"a branch of rule {rule.id} counts no outcome"),
+        (recorded, f"the last success of rule {rule.id} satisfies none of its branches"),
+    ]
+
+
+def _branches_parts(rule: Rule) -> list[_Part]:
+    return [
+        _Part(
+            equivalence(rule.predictions, Or(*(branch.prediction for branch in rule.branches))),
+            f"the predictions of rule {rule.id} are not the disjunction of its branches",
+        ),
+        _Part(
+            implication(rule.base_predictions, rule.predictions),
+            f"the first branch of rule {rule.id} does not imply its predictions",
+        ),
+    ]
+
+
+def branches_formula(rule: Rule) -> Formula:
+    """The property :func:`branches_identity` proves (without its structural checks)."""
+    return AllOf(tuple(p.formula for p in _branches_parts(rule)))
+
+
+def branches_identity(rule: Rule, *, sensors: Iterable[str] = ()) -> Verdict:
+    """A probabilistic rule predicts exactly the disjunction of its branches.
+
+    Proved: ``predictions ≡ B1 ∨ ... ∨ Bn`` and ``B1 → predictions`` (the first
+    branch, what the pair identities are about). Checked: it has branches,
+    each counts at least one outcome, and its last success, a recorded
+    outcome, satisfies the disjunction.
+    """
+    structural = _branches_structure(rule)
+    return _judge("branches_identity", (rule.id,), structural, _branches_parts(rule) if rule.branches else [], sensors)
+
+
+def _identity(rule: Rule) -> tuple[object, ...]:
+    return (rule.id, rule.action, rule.conditions, rule.complement, rule.abstract)
+
+
+def branch_identity(old: Rule, new: Rule, *, sensors: Iterable[str] = ()) -> Verdict:
+    """Becoming probabilistic, or gaining a branch, is sound (section VIII).
+
+    ``new`` satisfies :func:`branches_identity`; it keeps ``old``'s id, action,
+    conditions and complement; ``old``'s predictions imply ``new``'s (only
+    alternatives are added: every outcome ``old`` foretold, ``new`` does), and
+    the first branch is unchanged (``old``'s predictions when it had none); one
+    outcome more is counted (two when it just became probabilistic: its last
+    success and this outcome).
+    """
+    counted = new.trials == (old.trials + 1 if old.branches else 2)
+    structural = [
+        *_branches_structure(new),
+        (
+            _identity(old) == _identity(new),
+            f"rule {new.id} changed more than its predictions when it branched",
+        ),
+        (new.base_predictions == old.base_predictions, f"rule {new.id} lost its first branch"),
+        (counted, f"rule {new.id} did not count exactly the one new outcome"),
+    ]
+    parts = [
+        *(_branches_parts(new) if new.branches else []),
+        _Part(
+            implication(old.predictions, new.predictions),
+            f"the predictions of rule {old.id} before branching do not imply those after",
+        ),
+    ]
+    return _judge("branch_identity", (new.id,), structural, parts, sensors)
+
+
 def check_model(model: WorldModel, *, sensors: Iterable[str] = ()) -> list[Verdict]:
-    """Prove every complementary pair and every abstract rule of ``model``; the failed verdicts, in rule order.
+    """Prove every complementary pair, probabilistic rule and abstract rule of ``model``; the failed verdicts.
+
+    Pairs come first, then probabilistic rules, then abstract rules, each in rule order.
 
     An abstract rule is checked against the pair named by its ``sources``;
     one without sources cannot be checked and is skipped.
@@ -313,6 +405,11 @@ def check_model(model: WorldModel, *, sensors: Iterable[str] = ()) -> list[Verdi
         verdict = pair_identity(first, second, sensors=names)
         if not verdict.holds:
             failed.append(verdict)
+    for rule in model.rules:
+        if rule.branches:
+            verdict = branches_identity(rule, sensors=names)
+            if not verdict.holds:
+                failed.append(verdict)
     for rule in model.rules:
         if not rule.abstract or not rule.sources:
             continue

@@ -34,6 +34,7 @@ from ..learner.events import (
     PlanNotFound,
     PredictionSucceeded,
     RuleAbstracted,
+    RuleBranched,
     RuleCreated,
     RuleRefined,
     RuleSplit,
@@ -94,6 +95,9 @@ def format_event(event: Event, rules: Mapping[str, Rule] | None = None) -> str:
         return f"Refined on {event.reason}: {format_rule(event.rule)} | {format_rule(event.complement)}"
     if isinstance(event, RuleAbstracted):
         return f"Abstracted: {format_rule(event.rule)}"
+    if isinstance(event, RuleBranched):
+        became = "became probabilistic" if event.new else "gained a branch"
+        return f"Rule {event.rule.id} {became}, no reason explains the surprise: {format_rule(event.rule)}"
     if isinstance(event, PlanFound):
         return f"Plan found: {', '.join(event.plan.actions) or 'nothing to do'} ({len(event.plan)} actions)"
     if isinstance(event, PlanNotFound):
@@ -118,7 +122,7 @@ def format_counters(counters: Counters) -> str:
 
 def remember_rules(rules: dict[str, Rule], event: Event) -> None:
     """Record in ``rules`` (by id) the rules ``event`` brings: created, abstracted, split or refined."""
-    if isinstance(event, (RuleCreated, RuleAbstracted)):
+    if isinstance(event, (RuleCreated, RuleAbstracted, RuleBranched)):
         rules[event.rule.id] = event.rule
     elif isinstance(event, (RuleSplit, RuleRefined)):
         rules[event.rule.id] = event.rule

@@ -20,9 +20,10 @@ from __future__ import annotations
 from types import SimpleNamespace
 from typing import Annotated, Any, Literal
 
-from pydantic import PlainValidator, ValidationInfo, WithJsonSchema, field_validator, model_validator
+from pydantic import Field, PlainValidator, ValidationInfo, WithJsonSchema, field_validator, model_validator
 
-from ..model import DEFAULT_PRIORITY, FORMAT_VERSION, Provenance, Rule, WorldModel, model_issues
+from ..ast import Or
+from ..model import DEFAULT_PRIORITY, FORMAT_VERSION, MIN_BRANCHES, Branch, Provenance, Rule, WorldModel, model_issues
 from ..ops import Op
 from .clauses import clause_to_data
 from .filetypes import (
@@ -44,6 +45,7 @@ __all__ = [
     "CLAUSE_SCHEMA_MARK",
     "FILE_KIND",
     "FILE_MODELS",
+    "BranchV1",
     "FeatureStateV1",
     "LearnerV1",
     "ObservationV1",
@@ -61,6 +63,19 @@ def _version(value: object) -> Literal[1]:
     if type(value) is not int or value != 1:
         raise custom_error(f"expected the integer 1, not {shown(value)}")
     return 1
+
+
+class BranchV1(StrictModel):
+    """One alternative outcome of a probabilistic rule."""
+
+    then: PredictionClause
+    """What happens after the action in this branch."""
+    count: Annotated[int, Field(ge=1)]
+    """How many of the rule's outcomes this branch described."""
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data in file order."""
+        return {"then": clause_to_data(self.then), "count": self.count}
 
 
 class RuleV1(StrictModel):
@@ -86,6 +101,9 @@ class RuleV1(StrictModel):
     """The observation before the last successful application."""
     after_past: ObservationV1 | None = None
     """The observation after the last successful application."""
+    branches: tuple[BranchV1, ...] = ()
+    """For a probabilistic rule, its alternative outcomes with their counts (at least two); then
+    ``then`` is their disjunction, and the first branch is what it predicted before. Absent otherwise."""
 
     @model_validator(mode="after")
     def _consistent(self) -> RuleV1:
@@ -99,9 +117,25 @@ class RuleV1(StrictModel):
         if (self.before_past is None) != (self.after_past is None):
             present = "before_past" if self.before_past is not None else "after_past"
             problems.append(((present,), f"rule {self.id}: before_past and after_past go together", None, None))
+        problems.extend(self._branch_problems())
         if problems:
             raise custom_error("", problems)
         return self
+
+    def _branch_problems(self) -> list[tuple[tuple[str, ...], str, None, None]]:
+        if not self.branches:
+            return []
+        clauses = [branch.then for branch in self.branches]
+        messages = []
+        if len(clauses) < MIN_BRANCHES:
+            messages.append(f"rule {self.id}: a probabilistic rule has at least {MIN_BRANCHES} branches")
+        if self.abstract:
+            messages.append(f"rule {self.id}: an abstract rule has no branches")
+        if len(set(clauses)) != len(clauses):
+            messages.append(f"rule {self.id}: two branches predict the same")
+        elif self.then != Or(*clauses):
+            messages.append(f"rule {self.id}: 'then' must be the disjunction of the branches")
+        return [(("branches",), message, None, None) for message in messages]
 
     def to_ast(self) -> Rule:
         """The :class:`~sbl_rules.model.Rule` this describes."""
@@ -116,6 +150,7 @@ class RuleV1(StrictModel):
             explore=self.explore,
             before_past=self.before_past.to_ast() if self.before_past is not None else None,
             after_past=self.after_past.to_ast() if self.after_past is not None else None,
+            branches=tuple(Branch(branch.then, branch.count) for branch in self.branches),
         )
 
     @classmethod
@@ -132,6 +167,7 @@ class RuleV1(StrictModel):
             explore=rule.explore,
             before_past=ObservationV1.from_ast(rule.before_past) if rule.before_past is not None else None,
             after_past=ObservationV1.from_ast(rule.after_past) if rule.after_past is not None else None,
+            branches=tuple(BranchV1(then=branch.prediction, count=branch.count) for branch in rule.branches),
         )
 
     def to_data(self) -> dict[str, Any]:
@@ -153,6 +189,8 @@ class RuleV1(StrictModel):
         if self.before_past is not None and self.after_past is not None:
             data["before_past"] = self.before_past.to_data()
             data["after_past"] = self.after_past.to_data()
+        if self.branches:
+            data["branches"] = [branch.to_data() for branch in self.branches]
         return data
 
 

@@ -22,7 +22,7 @@ from lark import Token
 
 from ..ast import FALSE, TRUE, And, Clause, Condition, Kind, Not, Or, Prediction, check_name
 from ..errors import ClauseDepthError, ModelError, NotationError, Problem
-from ..model import Rule, check_rule_id
+from ..model import Branch, Rule, check_rule_id
 from ..observation import Observation
 from ..ops import Op, parse_op
 from .syntax import Label, depth_message, located, parse_raw
@@ -288,7 +288,11 @@ def parse_rule_site(text: str, *, source: str = "<string>", default_id: str | No
             sources = label.sources
     action = checker.name(action_token, "action")
     conditions = checker.clause(raw_conditions, "condition")
-    predictions = checker.clause(raw_predictions, "prediction")
+    if raw_predictions[0] == "branches":
+        fields["branches"] = _branches(checker, raw_predictions[1])
+        predictions = Or(*(branch.prediction for branch in fields["branches"]))
+    else:
+        predictions = checker.clause(raw_predictions, "prediction")
     checker.raise_if_failed()
     try:
         rule = Rule(conditions=conditions, action=action, predictions=predictions, **fields)  # type: ignore[arg-type]
@@ -298,8 +302,25 @@ def parse_rule_site(text: str, *, source: str = "<string>", default_id: str | No
     return RuleSite(rule, label is not None, where, sources)
 
 
+def _branches(checker: _Checker, raw: list[tuple]) -> tuple[Branch, ...]:
+    """The branches ``P1 [7] | P2 [3]`` of a probabilistic rule; a bad count is a located problem."""
+    found = []
+    for _tag, raw_clause, count_token in raw:
+        clause = checker.clause(raw_clause, "prediction")
+        text = count_token.value
+        if not _INTEGER.match(text) or int(text) < 1:
+            checker.fail(count_token, f"a branch's count must be a positive integer, not {text!r}")
+            continue
+        found.append(Branch(clause, int(text)))
+    return tuple(found)
+
+
 def parse_rule(text: str, *, source: str = "<string>", default_id: str | None = None) -> Rule:
     """Parse one rule: ``[label] conditions → ACTION → predictions``.
+
+    The predictions of a probabilistic rule are its branches, each a
+    prediction clause with its count in square brackets, separated by ``|``:
+    ``→ FORWARD → (RedWall, >) [7] | (RedWall, <=) [3]``.
 
     The label is ``Rule ID:``, optionally with annotations:
     ``Rule 1 ~ 3 [explore]:`` (complement 3, flagged for exploration) or

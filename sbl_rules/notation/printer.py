@@ -21,7 +21,15 @@ from ..ast import And, Atom, Clause, Constant, Not, Or, Prediction, Value
 from ..model import Rule
 from ..observation import Observation
 
-__all__ = ["format_atom", "format_clause", "format_label", "format_observation", "format_rule", "format_value"]
+__all__ = [
+    "format_atom",
+    "format_branches",
+    "format_clause",
+    "format_label",
+    "format_observation",
+    "format_rule",
+    "format_value",
+]
 
 _KEYWORD = {And: " AND ", Or: " OR "}
 
@@ -95,10 +103,16 @@ def format_label(rule: Rule) -> str:
     return " ".join(words) + ":"
 
 
+def format_branches(rule: Rule) -> str:
+    """A probabilistic rule's predictions: ``(RedWall, >) [7] | (RedWall, <=) [3]``, in branch order."""
+    return " | ".join(f"{format_clause(branch.prediction)} [{branch.count}]" for branch in rule.branches)
+
+
 def format_rule(rule: Rule, *, ascii: bool = False) -> str:
     """The rule as one line of notation, label included.
 
-    The last successful instance is not part of a rule's line; ``.sbl`` files
+    A probabilistic rule prints its branches (:func:`format_branches`) as its
+    predictions. The last successful instance is not part of a rule's line; ``.sbl`` files
     carry it on an ``@instance`` line (see :func:`~sbl_rules.notation.dumps_sbl`).
 
     Args:
@@ -106,7 +120,8 @@ def format_rule(rule: Rule, *, ascii: bool = False) -> str:
         ascii: write the arrows as ``->`` instead of ``→``.
     """
     arrow = " -> " if ascii else " → "
-    conditions, predictions = format_clause(rule.conditions), format_clause(rule.predictions)
+    conditions = format_clause(rule.conditions)
+    predictions = format_branches(rule) if rule.branches else format_clause(rule.predictions)
     return f"{format_label(rule)} {conditions}{arrow}{rule.action}{arrow}{predictions}"
 
 

@@ -15,7 +15,8 @@ Raw nodes:
 * ``("not", child, not_token)``, ``("and", children, first_and_token)``,
   ``("or", children, first_or_token)``, ``("const", token)``;
 * ``("rule", label_or_None, conditions, action_token, predictions)`` where
-  the label is a :class:`Label`;
+  the label is a :class:`Label` and the predictions are a clause's raw node
+  or ``("branches", [("branch", clause, count_token)])``;
 * ``("observation", open_token, [("entry", name_token, [value_tokens])])``;
 * ``("instance", id_token, before, after)``.
 """
@@ -47,6 +48,7 @@ _DISPLAY = {
     "COMMA": "','",
     "COLON": "':'",
     "TILDE": "'~'",
+    "BAR": "'|'",
     "ARROW": "'→'",
     "INSTANCE": "@instance",
     "AND": "AND",
@@ -93,6 +95,13 @@ class _Raw(Transformer):
     def rule_text(self, children: list[Any]) -> tuple:
         label, conditions, _arrow, action, _arrow2, predictions = children
         return ("rule", label, conditions, action, predictions)
+
+    def branches(self, children: list[Any]) -> tuple:
+        return ("branches", children[::2])
+
+    def branch(self, children: list[Any]) -> tuple:
+        clause, _open, count, _close = children
+        return ("branch", clause, count)
 
     def instance_text(self, children: list[Any]) -> tuple:
         _kw, rule_id, _before, before, _after, after = children

@@ -1,0 +1,170 @@
+"""Probabilistic branching (issue 9) against the paper's learner: set G (vision only) and set A.
+
+For each set, each seed ``0 .. N-1`` and the switch off and on
+(``run_learning(..., branching=Branching())``), one run of the sweep's trial
+(:func:`~sbl_engine.experiments.sweep.schedule`: the seed's corner scene,
+assigned after 60 or 200 actions, at most 400 actions, the run stopping at
+the goal), without reruns: a goal reached by chance is counted as such. Then,
+for the same seeds, a learning-only run (no goal, all 400 actions), which
+compares how the learner settles without the planner in the way. Prints two
+Markdown tables.
+
+Usage::
+
+    python benchmarks/beyond_branching.py [--seeds N] [--sets G,A] [--workers K] [--json]
+
+Progress goes to standard error; the tables depend only on the arguments
+(seconds are left out of them).
+"""
+
+from __future__ import annotations
+
+import os
+
+for _variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_variable, "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import statistics  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from collections import Counter  # noqa: E402
+from pathlib import Path  # noqa: E402
+from typing import Any  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from sbl_engine.experiments.run import run_learning  # noqa: E402
+from sbl_engine.experiments.sweep import process_executor, schedule  # noqa: E402
+from sbl_engine.learner import Branching  # noqa: E402
+
+Task = tuple[str, int, bool, bool, int]
+"""A set's letter, a seed, branching on, with a goal, the budget of actions."""
+
+
+def run_one(task: Task) -> dict[str, Any]:
+    """One run; its figures as plain data."""
+    preset, seed, on, with_goal, max_actions = task
+    trial = schedule(preset, seed, max_actions=max_actions)
+    events: Counter[str] = Counter()
+    start = time.perf_counter()
+    result = run_learning(
+        "box",
+        preset,
+        seed,
+        max_actions,
+        goal=trial.goal if with_goal else None,
+        goal_after=trial.goal_after if with_goal else 0,
+        on_event=lambda event: events.update([type(event).__name__]),
+        branching=Branching() if on else None,
+    )
+    rules = result.agent.rules
+    return {
+        "preset": preset,
+        "seed": seed,
+        "branching": on,
+        "goal": with_goal,
+        "by_plan": result.reached_by_plan,
+        "reached": result.goal_reached,
+        "actions": result.actions,
+        "surprises": result.surprises,
+        "last_third": result.surprises_by_third[2],
+        "rules": result.rules,
+        "unexplained": events["SurpriseUnexplained"],
+        "branched": events["RuleBranched"],
+        "refinements": events["RuleRefined"],
+        "probabilistic": sum(1 for rule in rules if rule.branches),
+        "seconds": round(time.perf_counter() - start, 1),
+    }
+
+
+def _mean(runs: list[dict[str, Any]], key: str) -> str:
+    return f"{statistics.fmean(run[key] for run in runs):.1f}"
+
+
+def goal_table(runs: list[dict[str, Any]]) -> str:
+    """The goal runs: goal % by plan (and reached at all), and the means of the counters."""
+    lines = [
+        "| Set | Branching | Runs | Goal % by plan | Reached % | Actions | Surprises | Surprises / 100 actions "
+        "| Rules | Unexplained | Branchings | Probabilistic rules |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for (preset, on), group in _groups(runs):
+        per_100 = statistics.fmean(100 * run["surprises"] / max(1, run["actions"]) for run in group)
+        lines.append(
+            f"| {preset} | {'on' if on else 'off'} | {len(group)} "
+            f"| {100 * sum(run['by_plan'] for run in group) / len(group):.0f} "
+            f"| {100 * sum(run['reached'] for run in group) / len(group):.0f} "
+            f"| {_mean(group, 'actions')} | {_mean(group, 'surprises')} | {per_100:.1f} | {_mean(group, 'rules')} "
+            f"| {_mean(group, 'unexplained')} | {_mean(group, 'branched')} | {_mean(group, 'probabilistic')} |"
+        )
+    return "\n".join(lines)
+
+
+def learning_table(runs: list[dict[str, Any]]) -> str:
+    """The learning-only runs: means over seeds of the counters after all the actions."""
+    lines = [
+        "| Set | Branching | Runs | Actions | Surprises | Surprises in the last third | Refinements | Rules "
+        "| Unexplained | Branchings | Probabilistic rules |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for (preset, on), group in _groups(runs):
+        lines.append(
+            f"| {preset} | {'on' if on else 'off'} | {len(group)} | {_mean(group, 'actions')} "
+            f"| {_mean(group, 'surprises')} | {_mean(group, 'last_third')} | {_mean(group, 'refinements')} "
+            f"| {_mean(group, 'rules')} | {_mean(group, 'unexplained')} | {_mean(group, 'branched')} "
+            f"| {_mean(group, 'probabilistic')} |"
+        )
+    return "\n".join(lines)
+
+
+def _groups(runs: list[dict[str, Any]]) -> list[tuple[tuple[str, bool], list[dict[str, Any]]]]:
+    keys: list[tuple[str, bool]] = []
+    for run in runs:
+        key = (run["preset"], run["branching"])
+        if key not in keys:
+            keys.append(key)
+    return [(key, [run for run in runs if (run["preset"], run["branching"]) == key]) for key in keys]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the comparison and print its tables."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=5)
+    parser.add_argument("--sets", default="G,A")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--max-actions", type=int, default=400)
+    parser.add_argument("--json", action="store_true", help="print every run as JSON instead")
+    args = parser.parse_args(argv)
+    sets = [name.strip().upper() for name in args.sets.split(",") if name.strip()]
+    tasks: list[Task] = [
+        (preset, seed, on, with_goal, args.max_actions)
+        for with_goal in (False, True)
+        for preset in sets
+        for on in (False, True)
+        for seed in range(args.seeds)
+    ]
+    runs = []
+    executor = process_executor(args.workers) if args.workers > 1 else None
+    results = executor.map(run_one, tasks) if executor is not None else map(run_one, tasks)
+    for run in results:
+        print(json.dumps(run, sort_keys=True), file=sys.stderr, flush=True)
+        runs.append(run)
+    if executor is not None:
+        executor.shutdown()
+    if args.json:
+        print(json.dumps(runs, sort_keys=True, indent=1))
+        return 0
+    print(f"Learning only: world box, seeds 0-{args.seeds - 1}, {args.max_actions} actions a run, no goal.\n")
+    print(learning_table([run for run in runs if not run["goal"]]))
+    print(
+        f"\nWith a goal: world box, seeds 0-{args.seeds - 1}, the sweep's goal scene and timing a seed, "
+        f"at most {args.max_actions} actions, no reruns.\n"
+    )
+    print(goal_table([run for run in runs if run["goal"]]))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
