@@ -11,10 +11,13 @@ Markdown tables.
 
 Usage::
 
-    python benchmarks/beyond_branching.py [--seeds N] [--sets G,A] [--workers K] [--json]
+    python benchmarks/beyond_branching.py [--seeds N] [--sets G,A] [--workers K] [--json] [--goals G]
+    python benchmarks/beyond_branching.py --from-log LOG [--symbolic]   # the tables of the runs a run logged
 
-Progress goes to standard error; the tables depend only on the arguments
-(seconds are left out of them).
+Progress goes to standard error, one JSON line a run (``--from-log`` reads
+those lines back); the tables depend only on the arguments (seconds are left
+out of them). ``--goals`` limits the goal runs to some of the sets (default:
+all of ``--sets``), since a goal run with failing planning searches takes minutes.
 """
 
 from __future__ import annotations
@@ -37,7 +40,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from sbl_engine.experiments.run import run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor, schedule  # noqa: E402
-from sbl_engine.learner import Branching  # noqa: E402
+from sbl_engine.learner import Agent, Branching  # noqa: E402
+from sbl_engine.prover.theorems import check_model  # noqa: E402
+from sbl_engine.symbolic_world import SymbolicWorld  # noqa: E402
 
 Task = tuple[str, int, bool, bool, int]
 """A set's letter, a seed, branching on, with a goal, the budget of actions."""
@@ -77,6 +82,69 @@ def run_one(task: Task) -> dict[str, Any]:
         "probabilistic": sum(1 for rule in rules if rule.branches),
         "seconds": round(time.perf_counter() - start, 1),
     }
+
+
+def symbolic_table(actions: int = 600) -> str:
+    """The symbolic box (deterministic, no noise), every construction proved (``verify=True``)."""
+    lines = [
+        "| Symbolic box | Branching | Surprises | Rules | Unexplained | Branchings | Probabilistic rules "
+        "| Failed proofs |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for headings, action_set in ((4, "4"), (8, "6")):
+        for on in (False, True):
+            world = SymbolicWorld(headings=headings, action_set=action_set, pose=(1, 2, 0))
+            agent = Agent(world, seed=11, verify=True, branching=Branching() if on else None)
+            events: Counter[str] = Counter()
+            agent.subscribe(lambda event, seen=events: seen.update([type(event).__name__]))
+            counters = agent.run(actions)
+            model = agent.to_model()
+            lines.append(
+                f"| {headings} headings, {action_set} actions | {'on' if on else 'off'} | {counters.surprises} "
+                f"| {counters.rules} | {counters.unexplained} | {events['RuleBranched']} "
+                f"| {sum(1 for rule in model.rules if rule.branches)} | {len(check_model(model))} |"
+            )
+    return "\n".join(lines)
+
+
+SYMBOLIC_GOALS = ((2, 2, 2), (0, 4, 4), (1, 0, 0), (1, 3, 4), (3, 1, 6))
+SYMBOLIC_STARTS = ((2, 3, 0), (0, 0, 2), (4, 5, 4))
+
+
+def symbolic_goals_table(seeds: int) -> str:
+    """The symbolic box's goal scenes after 400 actions of learning (the planner tests' protocol), per switch."""
+    from sbl_engine.learner import GoalReached
+
+    lines = [
+        "| Symbolic box goals | Branching | Goals | Reached by plan | Reached | Actions to a goal (mean) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for on in (False, True):
+        goals = by_plan = reached = steps = 0
+        for seed in range(seeds):
+            world = SymbolicWorld(pose=(2, 3, 0))
+            agent = Agent(world, seed=seed, branching=Branching() if on else None)
+            agent.run(400)
+            for start in SYMBOLIC_STARTS:
+                for goal in SYMBOLIC_GOALS:
+                    world.pose = start
+                    agent.observe()
+                    agent.set_goal(world.scene_at(goal))
+                    goals += 1
+                    taken = 0
+                    while agent.goal is not None and taken < 150:
+                        events = agent.step()
+                        taken += 1
+                        ends = [event for event in events if isinstance(event, GoalReached)]
+                        by_plan += bool(ends) and ends[0].by_plan
+                    reached += agent.goal is None
+                    steps += taken
+                    agent.set_goal(None)
+        lines.append(
+            f"| seeds 0-{seeds - 1}, 15 goals each | {'on' if on else 'off'} | {goals} | {by_plan} | {reached} "
+            f"| {steps / goals:.1f} |"
+        )
+    return "\n".join(lines)
 
 
 def _mean(runs: list[dict[str, Any]], key: str) -> str:
@@ -135,13 +203,44 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--sets", default="G,A")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--max-actions", type=int, default=400)
+    parser.add_argument("--goals", help="the sets that also get goal runs (default: all of --sets)")
     parser.add_argument("--json", action="store_true", help="print every run as JSON instead")
+    parser.add_argument("--symbolic", action="store_true", help="also compare on the symbolic box (seconds)")
+    parser.add_argument("--from-log", metavar="LOG", help="print the tables of the runs logged in LOG instead")
     args = parser.parse_args(argv)
+    if args.from_log is not None:
+        runs = _logged(Path(args.from_log))
+    else:
+        runs = _run_all(args)
+    if args.json:
+        print(json.dumps(runs, sort_keys=True, indent=1))
+        return 0
+    seeds = sorted({run["seed"] for run in runs})
+    budget = max(run["actions"] for run in runs) if runs else args.max_actions
+    print(f"Learning only: world box, seeds {seeds}, {budget} actions a run, no goal.\n")
+    print(learning_table([run for run in runs if not run["goal"]]))
+    goals = [run for run in runs if run["goal"]]
+    if goals:
+        print(
+            f"\nWith a goal: world box, seeds {sorted({run['seed'] for run in goals})}, the sweep's goal scene and "
+            f"timing a seed, at most {budget} actions, no reruns.\n"
+        )
+        print(goal_table(goals))
+    if args.symbolic:
+        print("\nThe symbolic box, seed 11, 600 actions, verify=True.\n")
+        print(symbolic_table())
+        print(f"\nThe symbolic box's goal scenes, {args.seeds} seeds, 400 actions of learning first.\n")
+        print(symbolic_goals_table(args.seeds))
+    return 0
+
+
+def _run_all(args: argparse.Namespace) -> list[dict[str, Any]]:
     sets = [name.strip().upper() for name in args.sets.split(",") if name.strip()]
+    goals = sets if args.goals is None else [name.strip().upper() for name in args.goals.split(",") if name.strip()]
     tasks: list[Task] = [
         (preset, seed, on, with_goal, args.max_actions)
         for with_goal in (False, True)
-        for preset in sets
+        for preset in (goals if with_goal else sets)
         for on in (False, True)
         for seed in range(args.seeds)
     ]
@@ -153,17 +252,15 @@ def main(argv: list[str] | None = None) -> int:
         runs.append(run)
     if executor is not None:
         executor.shutdown()
-    if args.json:
-        print(json.dumps(runs, sort_keys=True, indent=1))
-        return 0
-    print(f"Learning only: world box, seeds 0-{args.seeds - 1}, {args.max_actions} actions a run, no goal.\n")
-    print(learning_table([run for run in runs if not run["goal"]]))
-    print(
-        f"\nWith a goal: world box, seeds 0-{args.seeds - 1}, the sweep's goal scene and timing a seed, "
-        f"at most {args.max_actions} actions, no reruns.\n"
-    )
-    print(goal_table([run for run in runs if run["goal"]]))
-    return 0
+    return runs
+
+
+def _logged(path: Path) -> list[dict[str, Any]]:
+    runs = []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line.startswith("{"):
+            runs.append(json.loads(line))
+    return runs
 
 
 if __name__ == "__main__":

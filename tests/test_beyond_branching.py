@@ -57,6 +57,7 @@ from sbl_rules import (
     format_rule,
     parse_rule,
 )
+from sbl_rules.io.dot import dumps_dot
 from sbl_rules.io.formats import dumps, loads
 from sbl_rules.io.schema import world_model_schema
 from sbl_rules.strategies import (
@@ -412,6 +413,8 @@ def test_the_console_and_the_trace_tell_a_branching():
     assert line.startswith("Rule 4 became probabilistic") and "[7] | " in line
     record = event_record(event)
     assert record["event"] == "RuleBranched" and record["branch"] == "(RedWall, <=) AND (WhiteFloor, ~)"
+    dot = dumps_dot(WorldModel(actions=("FORWARD",), rules=(rule,)))
+    assert "(RedWall, >) [7] | (RedWall, <=) AND (WhiteFloor, ~) [3]" in dot
 
 
 def test_branching_settings_are_checked():
@@ -419,3 +422,14 @@ def test_branching_settings_are_checked():
         Branching(max_branches=1)
     with pytest.raises(ModelError):
         Branching(min_evidence=0)
+
+
+def test_sbl_learn_with_branching_resumed_from_a_checkpoint_ends_byte_identical(tmp_path):
+    whole, part = tmp_path / "whole.yaml", tmp_path / "part.yaml"
+    command = ["learn", "--preset", "G", "--seed", "2", "--branching", "--json"]
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert main([*command, "--max-actions", "120", "--out", str(whole)]) == 0
+        assert main([*command, "--max-actions", "70", "--out", str(part)]) == 0
+        assert any(rule.branches for rule in loads(part.read_text(encoding="utf-8"), "yaml").rules)
+        assert main([*command, "--max-actions", "120", "--resume", str(part), "--out", str(part)]) == 0
+    assert part.read_bytes() == whole.read_bytes()

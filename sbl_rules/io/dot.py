@@ -5,7 +5,7 @@ The text is plain DOT, written without Graphviz; render it with
 
 * one box a rule, labelled with its notation: the label line (``Rule 1 ~ 3:``,
   ``Abstract Rule 5 from 1, 3:``), the conditions, ``→ ACTION →`` and the
-  predictions;
+  predictions (a probabilistic rule's branches with their counts);
 * an abstract rule drawn dashed and rounded; a rule flagged for exploration
   (section VII.I) drawn with a double border and ``[explore]`` in its label;
 * one edge without arrow heads between the rules of a complementary pair,
@@ -34,7 +34,7 @@ digraph "world model" {
 from __future__ import annotations
 
 from ..model import Rule, WorldModel
-from ..notation.printer import format_clause, format_label
+from ..notation.printer import format_branches, format_clause, format_label
 
 __all__ = ["dot_quote", "dumps_dot", "node_id"]
 
@@ -60,7 +60,8 @@ def node_id(rule_id: str) -> str:
 
 
 def _label(rule: Rule) -> str:
-    lines = [format_label(rule), format_clause(rule.conditions), f"→ {rule.action} →", format_clause(rule.predictions)]
+    predictions = format_branches(rule) if rule.branches else format_clause(rule.predictions)
+    lines = [format_label(rule), format_clause(rule.conditions), f"→ {rule.action} →", predictions]
     return "\\n".join(dot_quote(line)[1:-1] for line in lines)
 
 
