@@ -29,6 +29,7 @@ import numpy as np
 
 from sbl_engine.learner import Agent, Event, GoalReached, Operator, PlanFound, Surprise
 from sbl_engine.learner.acting import ActionContext
+from sbl_engine.learner.branching import Branching
 from sbl_engine.learner.surprise import Significance
 from sbl_engine.planning.goals import GoalScene
 from sbl_engine.planning.planner import PlannerSettings
@@ -271,6 +272,7 @@ def run_learning(
     continue_run: bool = False,
     checkpoint: CheckpointHook | None = None,
     planner: PlannerSettings | None = None,
+    branching: Branching | None = None,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -302,6 +304,8 @@ def run_learning(
             ``True`` stops the run there (``RunResult.interrupted``).
         planner: the planner's settings (the agent's defaults when ``None``); not saved, so a
             resumed run must be given the same.
+        branching: probabilistic branching (``Agent(branching=...)``, section VIII); ``None``
+            (default) is the paper's learner. A continued run needs the same setting.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -328,6 +332,8 @@ def run_learning(
         "operator": operator,
         "significance": robot_significance(robot),
     }
+    if branching is not None:
+        settings["branching"] = branching
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)
     if planner is not None:
