@@ -137,3 +137,37 @@ def test_ids_are_unique():
     with pytest.raises(ModelError, match="not stored"):
         memory.replace(Rule("2", FLOOR, "F", GROW))
     assert "1" in memory and len(memory) == 1 and next(iter(memory)).id == "1"
+
+
+POOL_CONDITIONS = (RED, FLOOR, CLOSE)
+POOL_PREDICTIONS = (GROW, Prediction("WhiteFloor", "<"))
+
+
+@given(
+    st.lists(
+        st.tuples(st.integers(0, 3), st.integers(0, 2), st.integers(0, 1)),
+        min_size=1,
+        max_size=25,
+    )
+)
+@settings(max_examples=150, deadline=None)
+def test_the_duplicate_key_passes_to_the_oldest_remaining_holder(changes):
+    """The owner of a clause key is the first stored rule (in storage order) that has it, as a scan finds it."""
+    rules = {str(i): Rule(str(i), RED, "F", GROW) for i in range(4)}
+    memory = RuleMemory(rules.values())
+    order = list(rules)
+    for index, condition, prediction in changes:
+        rule_id = str(index)
+        new = replace(rules[rule_id], conditions=POOL_CONDITIONS[condition], predictions=POOL_PREDICTIONS[prediction])
+        old = rules[rule_id]
+        if (old.conditions, old.predictions) != (new.conditions, new.predictions):
+            order.remove(rule_id)
+            order.append(rule_id)
+        memory.replace(new)
+        rules[rule_id] = new
+        for probe in rules.values():
+            owner = next(
+                i for i in order if (rules[i].conditions, rules[i].predictions) == (probe.conditions, probe.predictions)
+            )
+            expected = None if owner == probe.id else rules[owner]
+            assert memory.duplicate_of(probe) == expected

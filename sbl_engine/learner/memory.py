@@ -79,6 +79,7 @@ class RuleMemory:
         self._table = AtomTable()
         self._groups: dict[_GroupKey, _Group] = {}
         self._keys: dict[tuple[str, bool, Clause, Clause], str] = {}
+        self._holders: dict[tuple[str, bool, Clause, Clause], list[str]] = {}
         self._lineage: dict[tuple[str, Clause], list[str]] = {}
         self._by_features: dict[tuple, list[str]] = {}
         self._fingerprint = 0
@@ -160,6 +161,7 @@ class RuleMemory:
             group = self._groups[(rule.action, rule.abstract)] = _Group()
         group.ids(entry.guard).append(rule.id)
         self._keys.setdefault(key, rule.id)
+        self._holders.setdefault(key, []).append(rule.id)
         self._by_features.setdefault(_feature_key(rule), []).append(rule.id)
         if not rule.abstract:
             for part in disjuncts(rule.predictions):
@@ -169,12 +171,13 @@ class RuleMemory:
     def _unindex(self, rule: Rule) -> None:
         entry = self._entries.pop(rule.id)
         self._groups[(rule.action, rule.abstract)].discard(entry.guard, rule.id)
-        if self._keys.get(entry.key) == rule.id:
+        holders = self._holders[entry.key]
+        holders.remove(rule.id)
+        if not holders:
+            del self._holders[entry.key]
             del self._keys[entry.key]
-            for other_id, other in self._entries.items():
-                if other.key == entry.key:
-                    self._keys[entry.key] = other_id
-                    break
+        elif self._keys[entry.key] == rule.id:
+            self._keys[entry.key] = holders[0]
         if not rule.abstract:
             for part in disjuncts(rule.predictions):
                 ids = self._lineage[(rule.action, part)]
