@@ -28,6 +28,7 @@ from .ast import Clause, check_name
 from .errors import ModelError
 from .model import check_rule_id
 from .observation import Observation
+from .ops import Op
 
 __all__ = [
     "COUNTED",
@@ -95,6 +96,12 @@ class LearnerState:
         exploring: exploratory actions left in the current detour.
         experience: the learner's recent instances (observation before, action, observation
             after), oldest first, from which it chooses the reasons of splits and refinements.
+        operator_counts: when the learner learns its priority: (action, operator, predictions,
+            surprises), the validations and surprises of the rules the operator made (of that
+            action's rules, or of all when the action is ``None``), actions in name order
+            (``None`` first), operators in the order of :class:`~sbl_rules.ops.Op`.
+        rule_operators: when the learner learns its priority, per rule id (in the order the rules
+            were made): the operator of the rule's ``P1``.
         environment: the environment the learner lived in, as it was, when a
             run saved it (``sbl learn``); ``None`` otherwise.
 
@@ -131,6 +138,8 @@ class LearnerState:
     setbacks: int = 0
     exploring: int = 0
     experience: tuple[tuple[Observation, str, Observation], ...] = ()
+    operator_counts: tuple[tuple[str | None, Op, int, int], ...] = ()
+    rule_operators: tuple[tuple[str, Op], ...] = ()
     environment: EnvironmentState | None = None
 
     def __post_init__(self) -> None:
@@ -138,6 +147,8 @@ class LearnerState:
             object.__setattr__(self, "plan", tuple(self.plan))
         object.__setattr__(self, "failed_transitions", tuple((obs, tuple(ids)) for obs, ids in self.failed_transitions))
         object.__setattr__(self, "experience", tuple(tuple(instance) for instance in self.experience))
+        object.__setattr__(self, "operator_counts", tuple(tuple(entry) for entry in self.operator_counts))
+        object.__setattr__(self, "rule_operators", tuple(tuple(entry) for entry in self.rule_operators))
         for field in fields(self):
             value = getattr(self, field.name)
             if field.type == "int" and not _is_int(value):
@@ -184,8 +195,36 @@ class LearnerState:
             _check_observation(before, f"experience[{index}].before")
             check_name(action, "action")
             _check_observation(after, f"experience[{index}].after")
+        self._check_operators()
         if self.environment is not None and not isinstance(self.environment, EnvironmentState):
             raise ModelError("learner state: environment must be an EnvironmentState")
+
+    def _check_operators(self) -> None:
+        seen: set[object] = set()
+        for index, entry in enumerate(self.operator_counts):
+            if len(entry) != 4 or not isinstance(entry[1], Op):
+                raise ModelError(
+                    f"learner state: operator_counts[{index}] must be (action, operator, predictions, surprises)"
+                )
+            action, op, predictions, surprises = entry
+            if action is not None:
+                check_name(action, "action")
+            if not (_is_int(predictions) and _is_int(surprises) and 0 <= surprises <= predictions):
+                raise ModelError(
+                    f"learner state: operator_counts[{index}] ({op.symbol}) needs integers "
+                    f"0 <= surprises <= predictions, not {predictions!r}, {surprises!r}"
+                )
+            if (action, op) in seen:
+                raise ModelError(f"learner state: operator {op.symbol} is counted twice for action {action}")
+            seen.add((action, op))
+        named: set[str] = set()
+        for index, origin in enumerate(self.rule_operators):
+            if len(origin) != 2 or not isinstance(origin[1], Op):
+                raise ModelError(f"learner state: rule_operators[{index}] must be (rule id, operator)")
+            check_rule_id(origin[0])
+            if origin[0] in named:
+                raise ModelError(f"learner state: rule {origin[0]} has two operators")
+            named.add(origin[0])
 
     def counters(self) -> dict[str, int]:
         """The counters it carries, by name."""

@@ -51,6 +51,7 @@ __all__ = [
     "generator_states",
     "learner_states",
     "observations",
+    "operator_records",
     "operators",
     "plan_steps",
     "prediction_clauses",
@@ -265,6 +266,7 @@ def learner_states(draw: st.DrawFn, rule_ids: Sequence[str] = (), action_pool: S
     goal = draw(st.sampled_from(("none", "scene", "condition")))
     failed = draw(st.one_of(st.none(), observations()))
     counts = st.integers(0, 10**6)
+    records = draw(operator_records(rule_ids, action_pool))
     return LearnerState(
         seed=draw(st.integers(0, 2**64)),
         **{name: draw(st.integers(0, limit - 1)) for name, limit in RNG_LIMITS.items()},
@@ -282,8 +284,29 @@ def learner_states(draw: st.DrawFn, rule_ids: Sequence[str] = (), action_pool: S
         setbacks=draw(st.integers(0, 5)),
         exploring=draw(st.integers(0, 5)),
         experience=tuple(draw(st.lists(st.tuples(observations(), actions(action_pool), observations()), max_size=2))),
+        operator_counts=records[0],
+        rule_operators=records[1],
         environment=draw(st.one_of(st.none(), environment_states(action_pool))),
     )
+
+
+@st.composite
+def operator_records(
+    draw: st.DrawFn, ids: Sequence[str] = (), action_pool: Sequence[str] = ACTIONS
+) -> tuple[tuple[tuple[str | None, Op, int, int], ...], tuple[tuple[str, Op], ...]]:
+    """The ``operator_counts`` and ``rule_operators`` fields of a learner state that learns its priority
+    (both empty about half the time, as a learner that does not).
+
+    Counts are keyed by (action or ``None``, operator), each with surprises at most predictions.
+    """
+    if not draw(st.booleans()):
+        return (), ()
+    keys = st.tuples(st.one_of(st.none(), actions(action_pool)), st.sampled_from(tuple(Op)))
+    counted = draw(st.dictionaries(keys, st.integers(0, 10**4), max_size=4))
+    counts = tuple((action, op, total, draw(st.integers(0, total))) for (action, op), total in counted.items())
+    names = st.sampled_from(tuple(ids)) if ids else rule_ids()
+    origins = draw(st.dictionaries(names, st.sampled_from(tuple(Op)), max_size=3))
+    return counts, tuple(origins.items())
 
 
 @st.composite

@@ -25,7 +25,11 @@ action N, checkpoint saved to MODEL``) and the exit status is 130 or 143.
 ``--resume`` goes on from such a model exactly where it stopped: the robot is
 restored, and ``--max-actions`` and ``--goal-after`` count the whole life's
 actions, so that the same command line with ``--resume`` ends as the run
-would have ended without stopping. Bad arguments exit 2 with a message.
+would have ended without stopping. ``--learn-priority`` (``action``, the
+default, or ``operator``) lets the learner adapt creation's operator order
+from the surprises of each operator's rules (:mod:`sbl_engine.learner.priority`);
+the summary then names the order each action ended with (``creation_priority``
+in ``--json``). Bad arguments exit 2 with a message.
 """
 
 from __future__ import annotations
@@ -85,6 +89,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model, exactly where it stopped")
     parser.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
+    parser.add_argument(
+        "--learn-priority",
+        nargs="?",
+        const="action",
+        choices=("action", "operator"),
+        metavar="MODE",
+        help="learn creation's operator order from the surprises of each operator's rules (section VIII): "
+        "one order an action (MODE action, the default) or one for all (operator)",
+    )
     parser.set_defaults(handler=learn)
 
 
@@ -119,9 +132,14 @@ def learn(args: argparse.Namespace) -> int:
             on_event=on_event,
             continue_run=resume is not None,
             checkpoint=checkpointer,
+            priority_learning=args.learn_priority,
         )
         checkpointer.save(result.model(), result.actions)
     summary = result.summary()
+    if args.learn_priority is not None:
+        agent = result.agent
+        orders = {action: " ".join(op.symbol for op in agent.creation_priority(action)) for action in agent.actions}
+        summary["creation_priority"] = orders
     if args.json:
         print(json.dumps(summary, sort_keys=True))
     else:
@@ -154,6 +172,9 @@ def _print_summary(summary: dict[str, object], out: str | None) -> None:
         f"(by third: {', '.join(str(n) for n in summary['surprises_by_third'])}), "  # type: ignore[attr-defined]
         f"{summary['rules']} rules, {summary['seconds']} s"
     )
+    if "creation_priority" in summary:
+        orders = summary["creation_priority"].items()  # type: ignore[attr-defined]
+        print("creation priority learned: " + "; ".join(f"{action} {order}" for action, order in orders))
     if summary["goal_reached"]:
         how = f"by a plan of {summary['plan_length']} steps" if summary["reached_by_plan"] else "without a plan"
         print(f"goal reached after {summary['goal_at']} actions, {how}")

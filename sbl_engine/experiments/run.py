@@ -269,6 +269,8 @@ def run_learning(
     *,
     continue_run: bool = False,
     checkpoint: CheckpointHook | None = None,
+    priority_learning: str | None = None,
+    feature_abstraction: bool = False,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -296,6 +298,11 @@ def run_learning(
             checkpoints with the same arguments ends exactly as it would have without stopping.
         checkpoint: offered the model after every action (:data:`CheckpointHook`); returning
             ``True`` stops the run there (``RunResult.interrupted``).
+        priority_learning: the agent learns creation's operator order, starting from the preset's:
+            ``"operator"`` or ``"action"`` (``Agent(priority_learning=...)``,
+            :mod:`sbl_engine.learner.priority`); ``None``: the preset's order as given.
+        feature_abstraction: the agent instantiates its feature schemas for features an action's
+            rules do not name yet (``Agent(feature_abstraction=True)``, :mod:`sbl_engine.learner.transfer`).
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -319,6 +326,10 @@ def run_learning(
         "operator": operator,
         "significance": robot_significance(robot),
     }
+    if priority_learning is not None:
+        settings["priority_learning"] = priority_learning
+    if feature_abstraction:
+        settings["feature_abstraction"] = True
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)
     if resume is not None and resume.learner is not None:

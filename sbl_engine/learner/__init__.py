@@ -7,6 +7,8 @@
 * :mod:`.splitting` — rule splitting (VI.E, eqs. 5, 6);
 * :mod:`.refinement` — rule refinement (VI.F, eqs. 7-10);
 * :mod:`.abstraction` — rule abstraction (VI.G);
+* :mod:`.priority` — learning creation's operator priority (VIII, optional);
+* :mod:`.transfer` — feature abstraction: schema rules tried on a new feature (VIII, optional);
 * :mod:`.cycle` — one learning cycle (lines 14, 18-31 of Algorithm 1);
 * :mod:`.acting` — action selection: exploration, the plan, an operator;
 * :mod:`.agent` — the loop of Algorithm 1 with goals and planning;

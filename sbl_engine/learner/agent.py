@@ -43,13 +43,17 @@ from .cycle import Learner
 from .events import ActionChosen, Event, GoalReached, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Source, Surprise
 from .evidence import Experience
 from .memory import RuleMemory
+from .priority import OperatorRecord
 from .state import COUNTED, Counters, LearnerState, generator, generator_fields
 from .surprise import EXACT, Significance
 
-__all__ = ["FAILED_TRANSITIONS", "REASONS", "Agent", "Subscriber"]
+__all__ = ["FAILED_TRANSITIONS", "PRIORITY_LEARNING", "REASONS", "Agent", "Subscriber"]
 
 REASONS = ("evidence", "first")
 """How splitting and refinement may choose their reason (:mod:`.evidence`)."""
+
+PRIORITY_LEARNING = ("operator", "action")
+"""How the learner may learn creation's operator order (:mod:`.priority`): one order, or one an action."""
 
 FAILED_TRANSITIONS = 64
 """How many plan steps that diverged the agent remembers, to plan around them (the oldest go first)."""
@@ -81,6 +85,16 @@ class Agent:
         reasons: how splitting and refinement choose their reason: ``"evidence"`` (default), the one
             the last :data:`~.evidence.CAPACITY` instances support best, or ``"first"``, the paper's
             first in priority order (:mod:`.evidence`).
+        priority_learning: learn the order in which creation applies the operators (section VIII):
+            per operator, count the validations and surprises of the rules whose ``P1`` it found, and
+            order the relations by their smoothed surprise rate, lowest first (:mod:`.priority`);
+            ``"operator"`` keeps one order for all actions, ``"action"`` one order an action.
+            ``None`` (default): the paper's given order. The model's ``priority`` stays the given
+            order; :meth:`creation_priority` is the adapted one.
+        feature_abstraction: give a feature that no rule of an action names yet (a wall not yet
+            experienced) the rules of that action's feature schemas — rules the same up to a renaming
+            of the feature, over two or more features (:mod:`sbl_rules.roles`) — that hold on the
+            instance, as if learned (:mod:`.transfer`). Off by default (the paper's learner).
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -107,11 +121,17 @@ class Agent:
         detour: int = 3,
         significance: Significance = EXACT,
         reasons: str = "evidence",
+        priority_learning: str | None = None,
+        feature_abstraction: bool = False,
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
         if reasons not in REASONS:
             raise ModelError(f"unknown reasons {reasons!r}: expected one of {list(REASONS)}")
+        if priority_learning is not None and priority_learning not in PRIORITY_LEARNING:
+            raise ModelError(
+                f"unknown priority learning {priority_learning!r}: expected one of {list(PRIORITY_LEARNING)} or None"
+            )
         self._env = environment
         self._actions = check_actions(environment)
         rules = model.rules if model is not None else ()
@@ -126,6 +146,8 @@ class Agent:
             semantic_duplicates=semantic_duplicates,
             significance=significance,
             experience=Experience() if reasons == "evidence" else None,
+            operators=OperatorRecord(per_action=priority_learning == "action") if priority_learning else None,
+            feature_abstraction=feature_abstraction,
         )
         self._exploration, self._operator = exploration, operator
         self._matcher: SceneMatcher = matcher if matcher is not None else ToleranceMatcher()
@@ -165,7 +187,8 @@ class Agent:
         environment=world)``. The environment (required) must be restored to the
         pose it had; ``settings`` are the keyword arguments of the constructor
         that are not saved (exploration, operator, verify, matcher, planner,
-        semantic_duplicates, patience, detour, significance, reasons).
+        semantic_duplicates, patience, detour, significance, reasons, priority_learning,
+        feature_abstraction).
 
         Raises:
             ModelError: no state is given and the model carries none.
@@ -201,6 +224,9 @@ class Agent:
         self._setbacks, self._exploring = state.setbacks, state.exploring
         if self._learner.experience is not None:
             self._learner.experience = Experience(state.experience)
+        if self._learner.operators is not None:
+            per_action = self._learner.operators.per_action
+            self._learner.operators = OperatorRecord(state.operator_counts, state.rule_operators, per_action=per_action)
 
     @property
     def actions(self) -> tuple[str, ...]:
@@ -226,6 +252,11 @@ class Agent:
     def rules(self) -> tuple[Rule, ...]:
         """The rules learned so far, in learning order."""
         return self._memory.rules()
+
+    def creation_priority(self, action: str | None = None) -> tuple[Op, ...]:
+        """The operator order creation uses now for ``action``: the given priority, adapted with
+        ``priority_learning`` (each action's own order with ``"action"``)."""
+        return self._learner.creation_priority(action)
 
     @property
     def memory(self) -> RuleMemory:
@@ -421,6 +452,7 @@ class Agent:
         goal = self._goal
         failed = self._plan_failed
         counts = {**self._learner.counts, **self._counts}
+        operators = self._learner.operators
         return LearnerState(
             seed=self._seed,
             **generator_fields(self._rng),
@@ -438,6 +470,8 @@ class Agent:
             setbacks=self._setbacks,
             exploring=self._exploring,
             experience=tuple(self._learner.experience) if self._learner.experience is not None else (),
+            operator_counts=operators.saved_counts() if operators is not None else (),
+            rule_operators=operators.saved_origins() if operators is not None else (),
             environment=None,
         )
 

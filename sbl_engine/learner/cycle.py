@@ -20,7 +20,7 @@ against the identities of eqs. 5-10 and raises
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from sbl_rules import Clause, Observation, Rule
 from sbl_rules.ops import Op
@@ -40,9 +40,11 @@ from .events import (
 )
 from .evidence import Experience
 from .memory import Equivalence, RuleMemory
+from .priority import OperatorRecord
 from .refinement import refine_on_surprise
 from .splitting import split_on_surprise
 from .surprise import EXACT, Significance
+from .transfer import transfers
 from .validation import record_success, validate
 
 __all__ = ["CycleOutcome", "Learner"]
@@ -71,6 +73,13 @@ class Learner:
         experience: the recent instances that choose among reasons (:mod:`.evidence`); ``None``
             chooses as the paper does, the first reason in priority order. Each cycle records
             its instance in it.
+        operators: per operator, the validations and surprises of the rules it made; when given,
+            creation orders ``priority`` by them (:mod:`.priority`), else it uses ``priority`` as given.
+        feature_abstraction: after each cycle, give a feature no rule of the action names yet the
+            rules of the action's feature schemas that hold on the instance (:mod:`.transfer`).
+
+    Attributes:
+        transferred: rules stored by feature abstraction since this learner was made (not saved).
     """
 
     def __init__(
@@ -83,8 +92,13 @@ class Learner:
         semantic_duplicates: bool = True,
         significance: Significance = EXACT,
         experience: Experience | None = None,
+        operators: OperatorRecord | None = None,
+        feature_abstraction: bool = False,
     ) -> None:
         self.memory = memory
+        self.operators = operators
+        self.feature_abstraction = feature_abstraction
+        self.transferred = 0
         self.experience = experience
         self.priority = tuple(priority)
         self.next_rule_id = next_rule_id
@@ -92,6 +106,10 @@ class Learner:
         self.semantic_duplicates = semantic_duplicates
         self.significance = significance
         self.counts = {"predictions": 0, "surprises": 0, "created": 0, "splits": 0, "refinements": 0, "unexplained": 0}
+
+    def creation_priority(self, action: str | None = None) -> tuple[Op, ...]:
+        """The operator order creation uses now (for ``action``): ``priority``, adapted when the learner learns it."""
+        return self.operators.order(self.priority, action) if self.operators is not None else self.priority
 
     def select(self, action: str, observation: Observation) -> list[Rule]:
         """The prediction rules of ``action`` whose conditions hold on ``observation`` (line 14)."""
@@ -108,7 +126,10 @@ class Learner:
             if rule is None:
                 continue
             self.counts["predictions"] += 1
-            if validate(rule, before, after, self.significance):
+            succeeded = validate(rule, before, after, self.significance)
+            if self.operators is not None:
+                self.operators.validated(rule, not succeeded)
+            if succeeded:
                 self.memory.replace(record_success(rule, before, after))
                 events.append(PredictionSucceeded(step, rule.id))
                 continue
@@ -116,6 +137,8 @@ class Learner:
             self.counts["surprises"] += 1
             events.append(Surprise(step, rule.id, before, after))
             events.extend(self._maintain(step, rule, before, after))
+        if self.feature_abstraction:
+            events.extend(self._transfer(step, before, action, after))
         if not selected or any(rule.explore for rule in selected):
             events.extend(self._create(step, before, action, after, _told(selected)))
         if self.experience is not None:
@@ -139,7 +162,8 @@ class Learner:
         self, step: int, before: Observation, action: str, after: Observation, told: frozenset[str] = frozenset()
     ) -> list[Event]:
         found = False
-        for rule in candidates(self._peek_id(), before, action, after, self.priority, self.significance):
+        priority = self.creation_priority(action)
+        for rule in candidates(self._peek_id(), before, action, after, priority, self.significance):
             found = True
             if rule.predictions.features() & told:
                 continue
@@ -148,8 +172,22 @@ class Learner:
             self._new_id()
             self.memory.add(rule)
             self.counts["created"] += 1
+            if self.operators is not None:
+                self.operators.created(rule)
             return [RuleCreated(step, rule)]
         return [] if found else [NoChange(step, action)]
+
+    def _transfer(self, step: int, before: Observation, action: str, after: Observation) -> list[Event]:
+        events: list[Event] = []
+        for instance in transfers(self.memory.rules(), before, action, after, self.significance):
+            rule = replace(instance, id=self._peek_id())
+            if self.memory.descendant_of(rule) is not None or self._duplicate(rule, before, after):
+                continue
+            self._new_id()
+            self.memory.add(rule)
+            self.transferred += 1
+            events.append(RuleCreated(step, rule))
+        return events
 
     def _duplicate(self, rule: Rule, before: Observation, after: Observation) -> bool:
         equivalent = _prover_equivalence(_sensors(before, after)) if self.semantic_duplicates else None
@@ -177,6 +215,8 @@ class Learner:
         self.memory.replace(result.first)
         self.memory.add(result.second)
         self.counts["splits"] += 1
+        if self.operators is not None:
+            self.operators.split(result.first.id, result.second.id)
         events: list[Event] = [RuleSplit(step, result.first, result.second, result.reason, result.new_predictions)]
         return events + self._abstract(step, result.first, result.second, before, after)
 

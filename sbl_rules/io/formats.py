@@ -202,6 +202,8 @@ def _yaml_data(data: dict[str, Any]) -> dict[str, Any]:
         for instance in learner.get("experience", ()):
             _yaml_observation(instance["before"])
             _yaml_observation(instance["after"])
+        if "operator_counts" in learner:
+            learner["operator_counts"] = [_FlowMap(count) for count in learner["operator_counts"]]
         if "environment" in learner:
             _yaml_environment(learner["environment"])
     return data

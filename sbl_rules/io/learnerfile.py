@@ -29,7 +29,7 @@ from ..learning import (
     RememberedFeature,
 )
 from .clauses import clause_to_data
-from .filetypes import ConditionClause, Name, Number, ObservationV1, RuleId, StrictModel
+from .filetypes import ConditionClause, Name, Number, ObservationV1, Operator, RuleId, StrictModel
 from .located import _type_name, custom_error
 
 __all__ = [
@@ -38,6 +38,7 @@ __all__ = [
     "GeneratorV1",
     "InstanceV1",
     "LearnerV1",
+    "OperatorCountV1",
     "OperatorV1",
     "PlanStepV1",
     "RememberedFeatureV1",
@@ -131,6 +132,31 @@ class InstanceV1(StrictModel):
     def to_data(self) -> dict[str, Any]:
         """Plain data in file order."""
         return {"before": self.before.to_data(), "action": self.action, "after": self.after.to_data()}
+
+
+class OperatorCountV1(StrictModel):
+    """The validations and surprises of the rules one operator made (a learner that learns its priority)."""
+
+    action: Name | None = None
+    """The action whose rules are counted; absent: the rules of every action."""
+    operator: Operator
+    """The operator that found the rules' ``P1``."""
+    predictions: Count = 0
+    """How often those rules were validated."""
+    surprises: Count = 0
+    """How often they were surprised (at most ``predictions``)."""
+
+    @model_validator(mode="after")
+    def _at_most(self) -> OperatorCountV1:
+        if self.surprises > self.predictions:
+            message = f"must not exceed predictions ({self.predictions}), not {self.surprises}"
+            raise custom_error("", [(("surprises",), message, None, None)])
+        return self
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data in file order."""
+        data: dict[str, Any] = {} if self.action is None else {"action": self.action}
+        return {**data, "operator": self.operator.symbol, "predictions": self.predictions, "surprises": self.surprises}
 
 
 class FailedTransitionV1(StrictModel):
@@ -354,17 +380,26 @@ class LearnerV1(StrictModel):
     """Exploratory actions left in the current detour."""
     experience: tuple[InstanceV1, ...] = ()
     """The learner's recent instances, oldest first (they choose the reasons of splits and refinements)."""
+    operator_counts: tuple[OperatorCountV1, ...] = ()
+    """When the learner learns its priority: per operator, the validations and surprises of its rules."""
+    rule_operators: dict[RuleId, Operator] = Field(default_factory=dict)
+    """When the learner learns its priority: per rule id, the operator of the rule's ``P1``."""
     environment: EnvironmentV1 | None = None
     """The simulated robot's world as the run left it (``sbl learn``), to resume the run exactly."""
 
     @model_validator(mode="after")
     def _consistent(self) -> LearnerV1:
-        problems: list[tuple[tuple[str, ...], str, None, None]] = []
+        problems: list[tuple[tuple[str | int, ...], str, None, None]] = []
         if self.goal_scene is not None and self.goal_condition is not None:
             problems.append((("goal_condition",), "a goal is a scene or a condition, not both", None, None))
         if (self.plan_failed_at is None) != (self.plan_failed_model is None):
             present = "plan_failed_at" if self.plan_failed_at is not None else "plan_failed_model"
             problems.append(((present,), "plan_failed_at and plan_failed_model go together", None, None))
+        counted = [(count.action, count.operator) for count in self.operator_counts]
+        for index, (action, op) in enumerate(counted):
+            if (action, op) in counted[:index]:
+                message = f"operator {op.symbol} is counted twice" + (f" for {action}" if action else "")
+                problems.append((("operator_counts", index), message, None, None))
         if problems:
             raise custom_error("", problems)
         return self
@@ -382,6 +417,8 @@ class LearnerV1(StrictModel):
             plan_failed_model=self.plan_failed_model,
             failed_transitions=tuple((t.before.to_ast(), t.rules) for t in self.failed_transitions),
             experience=tuple((i.before.to_ast(), i.action, i.after.to_ast()) for i in self.experience),
+            operator_counts=tuple((c.action, c.operator, c.predictions, c.surprises) for c in self.operator_counts),
+            rule_operators=tuple(self.rule_operators.items()),
             environment=self.environment.to_ast() if self.environment is not None else None,
         )
 
@@ -413,6 +450,11 @@ class LearnerV1(StrictModel):
                 InstanceV1(before=ObservationV1.from_ast(before), action=action, after=ObservationV1.from_ast(after))
                 for before, action, after in state.experience
             ),
+            operator_counts=tuple(
+                OperatorCountV1(action=action, operator=op, predictions=predictions, surprises=surprises)
+                for action, op, predictions, surprises in state.operator_counts
+            ),
+            rule_operators=dict(state.rule_operators),
             environment=EnvironmentV1.from_ast(state.environment) if state.environment is not None else None,
         )
 
@@ -421,14 +463,16 @@ class LearnerV1(StrictModel):
         data: dict[str, Any] = {}
         for name in LearnerV1.model_fields:
             value = getattr(self, name)
-            if value is None or value == ():
+            if value is None or value == () or value == {}:
                 continue
             if name in ("observation", "goal_scene", "plan_failed_at"):
                 value = value.to_data()
             elif name == "goal_condition":
                 value = clause_to_data(value)
-            elif name in ("plan", "failed_transitions", "experience"):
+            elif name in ("plan", "failed_transitions", "experience", "operator_counts"):
                 value = [item.to_data() for item in value]
+            elif name == "rule_operators":
+                value = {rule_id: op.symbol for rule_id, op in value.items()}
             elif name == "environment":
                 value = value.to_data()
             data[name] = value

@@ -117,7 +117,7 @@ cases:
     line: "sbl export: error: the following arguments are required: --to"
   - argv: [export, "{models}/paper_box.yaml", --to, xml]
     status: 2
-    line: "sbl export: error: argument --to: invalid choice: 'xml' (choose from 'yaml', 'json', 'sbl', 'dot')"
+    line: "sbl export: error: argument --to: invalid choice: 'xml' (choose from 'yaml', 'json', 'sbl', 'dot', 'schemas')"
   - argv: [export, "{root}/README.md", --to, dot]
     status: 2
     line: "sbl export: {root}/README.md: extension '.md': expected .yaml, .yml, .json or .sbl"
