@@ -273,6 +273,8 @@ def run_learning(
     checkpoint: CheckpointHook | None = None,
     planner: PlannerSettings | None = None,
     branching: Branching | None = None,
+    priority_learning: str | None = None,
+    feature_abstraction: bool = False,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -306,6 +308,11 @@ def run_learning(
             resumed run must be given the same.
         branching: probabilistic branching (``Agent(branching=...)``, section VIII); ``None``
             (default) is the paper's learner. A continued run needs the same setting.
+        priority_learning: the agent learns creation's operator order, starting from the preset's:
+            ``"operator"`` or ``"action"`` (``Agent(priority_learning=...)``,
+            :mod:`sbl_engine.learner.priority`); ``None``: the preset's order as given.
+        feature_abstraction: the agent instantiates its feature schemas for features an action's
+            rules do not name yet (``Agent(feature_abstraction=True)``, :mod:`sbl_engine.learner.transfer`).
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -334,6 +341,10 @@ def run_learning(
     }
     if branching is not None:
         settings["branching"] = branching
+    if priority_learning is not None:
+        settings["priority_learning"] = priority_learning
+    if feature_abstraction:
+        settings["feature_abstraction"] = True
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)
     if planner is not None:
