@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from functools import partial
 
 from sbl_engine.experiments.presets import Preset, preset
-from sbl_engine.experiments.run import Robot, environment_for, robot_significance, scripted_operator
+from sbl_engine.experiments.run import ROBOT_PLANNER, Robot, environment_for, robot_significance, scripted_operator
 from sbl_engine.learner import Agent, Event, GoalReached, NoChange, PlanFound, Surprise
 from sbl_engine.planning.goals import GoalScene
 from sbl_engine.robot.goals import sees_goal
@@ -46,6 +46,7 @@ def sbl_agent(robot: Robot, chosen: Preset, seed: int) -> Agent:
         significance=robot_significance(robot),
         matcher=partial(_sees, robot),
         world=robot.world.name,
+        planner=ROBOT_PLANNER,
     )
 
 

@@ -98,9 +98,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument(
         "--magnitudes",
         choices=MAGNITUDES,
-        default="last",
-        help="where the planner's forecasts take magnitudes from: each rule's last success (default) "
-        "or the remembered instance most like the state",
+        default="nearest",
+        help="where the planner's forecasts take magnitudes from: the remembered instance most like "
+        "the state (default) or each rule's last success (the paper's record)",
     )
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.add_argument(

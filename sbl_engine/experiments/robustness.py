@@ -44,7 +44,7 @@ from sbl_rules import ModelError, Observation, Rule
 from .changes import AFTER_LEARNING, Carry, LightingChange, Repaint, WorldEvent, apply_event, robot_of
 from .presets import Preset
 from .presets import preset as find_preset
-from .run import environment_for, robot_significance, scripted_operator
+from .run import ROBOT_PLANNER, environment_for, robot_significance, scripted_operator
 
 __all__ = [
     "LEARNING_ACTIONS",
@@ -225,6 +225,7 @@ def _agent(robot: Robot, chosen: Preset, seed: int) -> Agent:
         operator=scripted_operator(seed) if chosen.selection == "human" else None,
         significance=robot_significance(robot),
         matcher=matcher,
+        planner=ROBOT_PLANNER,
     )
 
 

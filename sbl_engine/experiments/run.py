@@ -45,6 +45,7 @@ from .presets import Preset
 from .presets import preset as find_preset
 
 __all__ = [
+    "ROBOT_PLANNER",
     "CheckpointHook",
     "RunResult",
     "ScriptedOperator",
@@ -122,6 +123,10 @@ def _without_range(observation: Observation) -> Observation:
 
 
 Robot = RobotEnvironment | VisionOnly
+
+ROBOT_PLANNER = PlannerSettings(magnitudes="nearest")
+"""The planner of robot runs: the engine's bounds, magnitudes from the nearest remembered instance
+(``docs/algorithm.md``, *Magnitudes from the nearest remembered instance*)."""
 
 
 def environment_for(world: str, chosen: Preset, seed: int) -> Robot:
@@ -304,7 +309,7 @@ def run_learning(
             checkpoints with the same arguments ends exactly as it would have without stopping.
         checkpoint: offered the model after every action (:data:`CheckpointHook`); returning
             ``True`` stops the run there (``RunResult.interrupted``).
-        planner: the planner's settings (the agent's defaults when ``None``); not saved, so a
+        planner: the planner's settings (:data:`ROBOT_PLANNER` when ``None``); not saved, so a
             resumed run must be given the same.
         branching: probabilistic branching (``Agent(branching=...)``, section VIII); ``None``
             (default) is the paper's learner. A continued run needs the same setting.
@@ -347,8 +352,7 @@ def run_learning(
         settings["feature_abstraction"] = True
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)
-    if planner is not None:
-        settings["planner"] = planner
+    settings["planner"] = planner if planner is not None else ROBOT_PLANNER
     if resume is not None and resume.learner is not None:
         agent = Agent.resume(resume, None, robot, **settings)
         if saved is None:
