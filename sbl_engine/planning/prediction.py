@@ -15,6 +15,12 @@ successful instance: the change a rule predicts is the change it saw last time.
   ``(F, ~)``: ``F`` disappears; a relation on an absent feature changes nothing;
 * every feature no prediction names stays as it is (the frame assumption).
 
+Given the learner's remembered instances (:class:`~.magnitudes.NearestInstances`,
+``PlannerSettings(magnitudes="nearest")``), the magnitudes come instead from
+the remembered instance of the action most like the state, when the rule's
+way of coming true held on it, and every attribute no applied prediction
+names moves as it moved there (:func:`~.magnitudes.carry`).
+
 The attributes of a feature that appears are only a guess (the last instance
 saw it from elsewhere, perhaps), and so are those of a feature the matching
 rules disagree about: :func:`forecast_appearing` also names them, and the
