@@ -3,8 +3,9 @@
 A :class:`Rule` is ``conditions -> action -> predictions`` with its
 bookkeeping: the id of its complementary rule after a split, whether it is an
 abstract rule (used by the planner only) and the pair it was abstracted from,
-whether it is flagged for further exploration (section VII.I), and its last
-successful instance ("before past" and "after past").
+whether it is flagged for further exploration (section VII.I), its last
+successful instance ("before past" and "after past"), and, when its learner
+counts them (issue 9's success rates), its trials and successes.
 
 A :class:`WorldModel` is the set of rules with the actions and operator
 priority they were learned with and where they came from. Its invariants are
@@ -79,6 +80,9 @@ class Rule:
         explore: flagged for further exploration (predictions only ``~ % = >= <=``).
         before_past: the observation before the last successful application.
         after_past: the observation after the last successful application.
+        trials: how many times the rule was selected and validated while its learner counted
+            (its predictions were put to the test); 0 when nobody counted.
+        successes: how many of those trials its predictions held (at most ``trials``).
     """
 
     id: str
@@ -91,6 +95,8 @@ class Rule:
     explore: bool = False
     before_past: Observation | None = None
     after_past: Observation | None = None
+    trials: int = 0
+    successes: int = 0
 
     def __post_init__(self) -> None:
         check_rule_id(self.id)
@@ -117,6 +123,12 @@ class Rule:
                 raise ModelError(f"rule {self.id}: {name} must be an Observation")
         if (self.before_past is None) != (self.after_past is None):
             raise ModelError(f"rule {self.id}: before_past and after_past go together")
+        for name in ("trials", "successes"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+                raise ModelError(f"rule {self.id}: {name} must be an integer of at least 0, not {value!r}")
+        if self.successes > self.trials:
+            raise ModelError(f"rule {self.id}: successes ({self.successes}) exceed trials ({self.trials})")
 
     def __str__(self) -> str:
         from .notation import format_rule
@@ -127,6 +139,11 @@ class Rule:
     def has_instance(self) -> bool:
         """True when the last successful instance is recorded."""
         return self.before_past is not None
+
+    @property
+    def reliability(self) -> float:
+        """The Laplace-smoothed success rate ``(successes + 1) / (trials + 2)``: 0.5 before any trial."""
+        return (self.successes + 1) / (self.trials + 2)
 
 
 @dataclass(frozen=True, slots=True)

@@ -16,6 +16,7 @@ See ``docs/testing.md`` for the full list with examples.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 from hypothesis import strategies as st
 
@@ -55,6 +56,7 @@ __all__ = [
     "plan_steps",
     "prediction_clauses",
     "predictions",
+    "records",
     "rule_ids",
     "rules",
     "values",
@@ -154,10 +156,13 @@ def rule_ids() -> st.SearchStrategy[str]:
 
 
 @st.composite
-def rules(draw: st.DrawFn, rule_id: str | None = None, with_instance: bool | None = None) -> Rule:
-    """A plain (not complementary, not abstract) rule, with or without an instance."""
+def rules(
+    draw: st.DrawFn, rule_id: str | None = None, with_instance: bool | None = None, with_record: bool = False
+) -> Rule:
+    """A plain (not complementary, not abstract) rule, with or without an instance; with ``with_record``,
+    often with a success record (:func:`records`)."""
     keep = draw(st.booleans()) if with_instance is None else with_instance
-    return Rule(
+    rule = Rule(
         id=rule_id if rule_id is not None else draw(rule_ids()),
         conditions=draw(condition_clauses()),
         action=draw(actions()),
@@ -166,6 +171,15 @@ def rules(draw: st.DrawFn, rule_id: str | None = None, with_instance: bool | Non
         before_past=draw(observations()) if keep else None,
         after_past=draw(observations()) if keep else None,
     )
+    trials, successes = draw(records()) if with_record else (0, 0)
+    return replace(rule, trials=trials, successes=successes) if trials else rule
+
+
+@st.composite
+def records(draw: st.DrawFn, max_trials: int = 40) -> tuple[int, int]:
+    """A success record ``(trials, successes)``: often none (``(0, 0)``), else successes at most trials."""
+    trials = draw(st.one_of(st.just(0), st.integers(1, max_trials)))
+    return trials, draw(st.integers(0, trials))
 
 
 @st.composite

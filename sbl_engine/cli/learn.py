@@ -85,7 +85,51 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model, exactly where it stopped")
     parser.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
+    _reliability_arguments(parser)
     parser.set_defaults(handler=learn)
+
+
+def _reliability_arguments(parser: argparse.ArgumentParser) -> None:
+    """Issue 9's switches: success rates and forgetting (give them again with --resume)."""
+    from sbl_engine.learner.forgetting import Forgetting
+
+    default = Forgetting()
+    parser.add_argument(
+        "--success-rates",
+        action="store_true",
+        help="count each rule's trials and successes (saved) and plan preferring reliable rules",
+    )
+    parser.add_argument(
+        "--forget",
+        action="store_true",
+        help="forget rules whose success rate falls below --forget-threshold after --forget-min-trials trials",
+    )
+    parser.add_argument(
+        "--forget-threshold",
+        type=float,
+        metavar="R",
+        help=f"success rate below which a rule is forgotten (default: {default.threshold:g}; needs --forget)",
+    )
+    parser.add_argument(
+        "--forget-min-trials",
+        type=count,
+        metavar="N",
+        help=f"trials before a rule may be forgotten (default: {default.min_trials}; needs --forget)",
+    )
+
+
+def _forgetting(args: argparse.Namespace) -> object:
+    from sbl_engine.learner.forgetting import Forgetting
+
+    tuned = args.forget_threshold is not None or args.forget_min_trials is not None
+    if not args.forget:
+        if tuned:
+            raise SblError("sbl learn: --forget-threshold and --forget-min-trials need --forget")
+        return None
+    default = Forgetting()
+    threshold = default.threshold if args.forget_threshold is None else args.forget_threshold
+    min_trials = default.min_trials if args.forget_min_trials is None else args.forget_min_trials
+    return Forgetting(threshold=threshold, min_trials=min_trials)
 
 
 def learn(args: argparse.Namespace) -> int:
@@ -103,6 +147,7 @@ def learn(args: argparse.Namespace) -> int:
     if goal is None and args.goal_after:
         raise SblError("sbl learn: --goal-after needs --goal or --goal-scene")
     operator = _console() if args.interactive else None
+    forgetting = _forgetting(args)
     from sbl_engine.reporting import ProgressPrinter
 
     on_event = None if args.json else ProgressPrinter(sys.stdout)
@@ -119,6 +164,8 @@ def learn(args: argparse.Namespace) -> int:
             on_event=on_event,
             continue_run=resume is not None,
             checkpoint=checkpointer,
+            success_rates=args.success_rates,
+            forgetting=forgetting,  # type: ignore[arg-type]
         )
         checkpointer.save(result.model(), result.actions)
     summary = result.summary()

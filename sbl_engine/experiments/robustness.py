@@ -32,11 +32,11 @@ plan is counted as such (``by_plan`` false), not replaced by another seed.
 from __future__ import annotations
 
 import statistics
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from sbl_engine.learner import Agent, GoalReached, Surprise
+from sbl_engine.learner import Agent, Event, GoalReached, Surprise
 from sbl_engine.planning.goals import GoalScene
 from sbl_engine.robot.goals import sees_goal
 from sbl_rules import ModelError, Observation, Rule
@@ -210,7 +210,7 @@ class _Life:
             self.pursued["reached_at"], self.pursued["by_plan"] = self.agent.counters.actions, event.by_plan
 
 
-def _agent(robot: Robot, chosen: Preset, seed: int) -> Agent:
+def _agent(robot: Robot, chosen: Preset, seed: int, settings: Mapping[str, Any]) -> Agent:
     """The agent :func:`~.run.run_learning` would make for ``chosen`` on ``robot``."""
 
     def matcher(observation: Observation, scene: Observation) -> bool:
@@ -225,6 +225,7 @@ def _agent(robot: Robot, chosen: Preset, seed: int) -> Agent:
         operator=scripted_operator(seed) if chosen.selection == "human" else None,
         significance=robot_significance(robot),
         matcher=matcher,
+        **settings,
     )
 
 
@@ -235,13 +236,23 @@ def _preset(spec: Scenario) -> Preset:
         raise ModelError(f"scenario {spec.name}: {error.args[0]}") from None
 
 
-def run_scenario(which: str | Scenario, seed: int, *, unchanged: bool = False) -> dict[str, Any]:
+def run_scenario(
+    which: str | Scenario,
+    seed: int,
+    *,
+    unchanged: bool = False,
+    agent: Mapping[str, Any] | None = None,
+    on_event: Callable[[Event], None] | None = None,
+) -> dict[str, Any]:
     """Run scenario ``which`` (a name or a :class:`Scenario`) on ``seed``; plain JSON data.
 
     Args:
         which: the scenario.
         seed: seeds the start pose, every noise stream and the agent.
         unchanged: leave the events out (the control run), keeping the schedule.
+        agent: more keyword arguments for the :class:`~sbl_engine.learner.Agent` (issue 9's
+            switches, e.g. :func:`~.run.reliability_settings`); none by default.
+        on_event: called with every event of the agent, as it happens.
 
     Returns:
         ``scenario``, ``seed``, ``world``, ``preset``, ``changed``; ``goal`` and ``next_goal``
@@ -260,8 +271,10 @@ def run_scenario(which: str | Scenario, seed: int, *, unchanged: bool = False) -
     """
     spec = which if isinstance(which, Scenario) else scenario(which)
     robot = environment_for(spec.world, _preset(spec), seed)
-    life = _Life(robot, _agent(robot, _preset(spec), seed))
+    life = _Life(robot, _agent(robot, _preset(spec), seed, agent or {}))
     life.agent.subscribe(lambda event: life.on_reached(event) if isinstance(event, GoalReached) else None)
+    if on_event is not None:
+        life.agent.subscribe(on_event)
     goal = _learn(life, spec, unchanged)
     next_goal = _after_learning(life, spec, unchanged) if spec.after_learning else None
     return _report(life, spec, seed, unchanged, goal, next_goal)

@@ -29,8 +29,10 @@ import numpy as np
 
 from sbl_engine.learner import Agent, Event, GoalReached, Operator, PlanFound, Surprise
 from sbl_engine.learner.acting import ActionContext
+from sbl_engine.learner.forgetting import RELIABILITY_COST, Forgetting
 from sbl_engine.learner.surprise import Significance
 from sbl_engine.planning.goals import GoalScene
+from sbl_engine.planning.planner import PlannerSettings
 from sbl_engine.robot import RobotEnvironment
 from sbl_engine.robot.adapter import RANGE_SENSOR, generator_state, numpy_state
 from sbl_engine.robot.goals import sees_goal
@@ -48,6 +50,7 @@ __all__ = [
     "ScriptedOperator",
     "VisionOnly",
     "environment_for",
+    "reliability_settings",
     "robot_significance",
     "run_learning",
     "scripted_operator",
@@ -269,6 +272,8 @@ def run_learning(
     *,
     continue_run: bool = False,
     checkpoint: CheckpointHook | None = None,
+    success_rates: bool = False,
+    forgetting: Forgetting | None = None,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -296,6 +301,10 @@ def run_learning(
             checkpoints with the same arguments ends exactly as it would have without stopping.
         checkpoint: offered the model after every action (:data:`CheckpointHook`); returning
             ``True`` stops the run there (``RunResult.interrupted``).
+        success_rates: count rules' trials and successes and plan preferring reliable rules
+            (issue 9; the planner's ``reliability_cost`` is :data:`~sbl_engine.learner.forgetting.RELIABILITY_COST`).
+        forgetting: forget unreliable rules (issue 9, :class:`~sbl_engine.learner.Forgetting`).
+            Neither is saved with the model: a continued run must be given the same switches.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -319,6 +328,7 @@ def run_learning(
         "operator": operator,
         "significance": robot_significance(robot),
     }
+    settings.update(reliability_settings(success_rates, forgetting))
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)
     if resume is not None and resume.learner is not None:
@@ -334,6 +344,17 @@ def run_learning(
     if run.assigned and agent.goal is None:
         first = max_actions
     return _live(agent, run, first, on_event, checkpoint, start)
+
+
+def reliability_settings(success_rates: bool, forgetting: Forgetting | None) -> dict[str, object]:
+    """The agent's keyword arguments for issue 9's switches; empty when both are off (the paper's agent)."""
+    settings: dict[str, object] = {}
+    if success_rates:
+        settings["success_rates"] = True
+        settings["planner"] = PlannerSettings(reliability_cost=RELIABILITY_COST)
+    if forgetting is not None:
+        settings["forgetting"] = forgetting
+    return settings
 
 
 @dataclass(slots=True)

@@ -7,6 +7,7 @@
 * :mod:`.splitting` — rule splitting (VI.E, eqs. 5, 6);
 * :mod:`.refinement` — rule refinement (VI.F, eqs. 7-10);
 * :mod:`.abstraction` — rule abstraction (VI.G);
+* :mod:`.forgetting` — success rates and forgetting (issue 9, beyond the paper);
 * :mod:`.cycle` — one learning cycle (lines 14, 18-31 of Algorithm 1);
 * :mod:`.acting` — action selection: exploration, the plan, an operator;
 * :mod:`.agent` — the loop of Algorithm 1 with goals and planning;
@@ -28,11 +29,13 @@ from .events import (
     PredictionSucceeded,
     RuleAbstracted,
     RuleCreated,
+    RuleForgotten,
     RuleRefined,
     RuleSplit,
     Surprise,
     SurpriseUnexplained,
 )
+from .forgetting import Forgetting
 from .memory import RuleMemory
 from .state import Counters, LearnerState
 from .surprise import Significance
@@ -44,6 +47,7 @@ __all__ = [
     "Counters",
     "CycleOutcome",
     "Event",
+    "Forgetting",
     "GoalReached",
     "GoalSet",
     "Learner",
@@ -56,6 +60,7 @@ __all__ = [
     "PredictionSucceeded",
     "RuleAbstracted",
     "RuleCreated",
+    "RuleForgotten",
     "RuleMemory",
     "RuleRefined",
     "RuleSplit",

@@ -40,8 +40,20 @@ from ..planning.goals import Goal, GoalCondition, GoalScene, SceneMatcher, Toler
 from ..planning.planner import DEFAULT_SETTINGS, Plan, PlannerSettings, PlanStep, Transition, search, settled
 from .acting import EXPLORATION, ActionContext, Operator, Pending, consult, explore
 from .cycle import Learner
-from .events import ActionChosen, Event, GoalReached, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Source, Surprise
+from .events import (
+    ActionChosen,
+    Event,
+    GoalReached,
+    GoalSet,
+    PlanAbandoned,
+    PlanFound,
+    PlanNotFound,
+    RuleForgotten,
+    Source,
+    Surprise,
+)
 from .evidence import Experience
+from .forgetting import Forgetting, counted
 from .memory import RuleMemory
 from .state import COUNTED, Counters, LearnerState, generator, generator_fields
 from .surprise import EXACT, Significance
@@ -81,6 +93,14 @@ class Agent:
         reasons: how splitting and refinement choose their reason: ``"evidence"`` (default), the one
             the last :data:`~.evidence.CAPACITY` instances support best, or ``"first"``, the paper's
             first in priority order (:mod:`.evidence`).
+        success_rates: count every rule's trials and successes, saved in the model (issue 9,
+            :mod:`.forgetting`); abstract rules count the plan steps that relied on them. The
+            planner prefers reliable rules when its settings give a ``reliability_cost``.
+            Off (default), models are saved exactly as the paper's learner saves them.
+        forgetting: forget a rule whose success rate falls below the threshold after enough
+            trials, repairing its complement (counts as ``success_rates`` does); ``None``
+            (default) keeps every rule, as the paper does. Neither switch is saved: give the
+            same ones to :meth:`resume`.
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -107,6 +127,8 @@ class Agent:
         detour: int = 3,
         significance: Significance = EXACT,
         reasons: str = "evidence",
+        success_rates: bool = False,
+        forgetting: Forgetting | None = None,
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
@@ -126,6 +148,8 @@ class Agent:
             semantic_duplicates=semantic_duplicates,
             significance=significance,
             experience=Experience() if reasons == "evidence" else None,
+            counting=success_rates,
+            forgetting=forgetting,
         )
         self._exploration, self._operator = exploration, operator
         self._matcher: SceneMatcher = matcher if matcher is not None else ToleranceMatcher()
@@ -165,7 +189,7 @@ class Agent:
         environment=world)``. The environment (required) must be restored to the
         pose it had; ``settings`` are the keyword arguments of the constructor
         that are not saved (exploration, operator, verify, matcher, planner,
-        semantic_duplicates, patience, detour, significance, reasons).
+        semantic_duplicates, patience, detour, significance, reasons, success_rates, forgetting).
 
         Raises:
             ModelError: no state is given and the model carries none.
@@ -309,9 +333,31 @@ class Agent:
         outcome = self._learner.learn(step, before, action, after, selected)
         self._publish(events, *outcome.events)
         self._observation = after
+        if plan_step is not None and self._learner.counting:
+            self._count_transitions(plan_step, after)
         if not self._check_goal(step, after, source == "plan", events) and plan_step is not None:
             self._follow(step, plan_step, _relied_on_surprised(plan_step, outcome.events), before, after, events)
+        forgotten = frozenset(
+            rule_id for e in outcome.events if isinstance(e, RuleForgotten) for rule_id in (e.rule.id, *e.abstract)
+        )
+        if forgotten:
+            self._drop_forgotten(step, forgotten, events)
         return tuple(events)
+
+    def _count_transitions(self, done: PlanStep, after: Observation) -> None:
+        """Count a trial of each abstract rule the plan step relied on; a success when the outcome was expected."""
+        success = self._matcher(after, settled(done.expected, done.uncertain, after))
+        for rule_id in done.rules:
+            rule = self._memory.get(rule_id)
+            if rule is not None and rule.abstract:
+                self._memory.replace(counted(rule, success, self._learner.horizon))
+
+    def _drop_forgotten(self, step: int, forgotten: frozenset[str], events: list[Event]) -> None:
+        """Forget the plan steps and failed transitions that name forgotten rules."""
+        self._failed = [(obs, ids) for obs, ids in self._failed if not forgotten.intersection(ids)]
+        if any(forgotten.intersection(plan_step.rules) for plan_step in self._plan):
+            self._plan = []
+            self._publish(events, PlanAbandoned(step, "forgotten"))
 
     def run(self, max_actions: int, *, until_goal: bool = False) -> Counters:
         """Perform up to ``max_actions`` actions; with ``until_goal``, stop when a goal is reached."""

@@ -12,8 +12,13 @@ equivalence), or is the ancestor of a stored rule
 (:meth:`~.memory.RuleMemory.descendant_of`). The cycle knows nothing of
 environments or plans.
 
-With ``verify=True`` the prover checks every split, refinement and abstraction
-against the identities of eqs. 5-10 and raises
+With success rates on (``counting``), every validation goes on the rule's
+record (trials, successes); with forgetting on, a selected rule whose rate fell
+below the threshold is forgotten after maintenance and before creation
+(:mod:`.forgetting`). Both are off by default, as in the paper.
+
+With ``verify=True`` the prover checks every split, refinement, abstraction
+and forgetting against the identities of eqs. 5-10 and raises
 :class:`~sbl_engine.prover.theorems.IdentityViolation` on any violation.
 """
 
@@ -33,12 +38,14 @@ from .events import (
     PredictionSucceeded,
     RuleAbstracted,
     RuleCreated,
+    RuleForgotten,
     RuleRefined,
     RuleSplit,
     Surprise,
     SurpriseUnexplained,
 )
 from .evidence import Experience
+from .forgetting import Forgetting, counted, forget
 from .memory import Equivalence, RuleMemory
 from .refinement import refine_on_surprise
 from .splitting import split_on_surprise
@@ -71,6 +78,10 @@ class Learner:
         experience: the recent instances that choose among reasons (:mod:`.evidence`); ``None``
             chooses as the paper does, the first reason in priority order. Each cycle records
             its instance in it.
+        counting: count each rule's trials and successes (issue 9's success rates,
+            :mod:`.forgetting`); off, rules are saved exactly as the paper's learner saves them.
+        forgetting: forget rules whose success rate falls below its threshold (counting them
+            whatever ``counting`` says); ``None`` keeps every rule, as the paper does.
     """
 
     def __init__(
@@ -83,8 +94,13 @@ class Learner:
         semantic_duplicates: bool = True,
         significance: Significance = EXACT,
         experience: Experience | None = None,
+        counting: bool = False,
+        forgetting: Forgetting | None = None,
     ) -> None:
         self.memory = memory
+        self.counting = counting or forgetting is not None
+        self.forgetting = forgetting
+        self.horizon = forgetting.horizon if forgetting is not None else None
         self.experience = experience
         self.priority = tuple(priority)
         self.next_rule_id = next_rule_id
@@ -109,13 +125,19 @@ class Learner:
                 continue
             self.counts["predictions"] += 1
             if validate(rule, before, after, self.significance):
-                self.memory.replace(record_success(rule, before, after))
+                succeeded = record_success(rule, before, after)
+                self.memory.replace(counted(succeeded, True, self.horizon) if self.counting else succeeded)
                 events.append(PredictionSucceeded(step, rule.id))
                 continue
+            if self.counting:
+                rule = counted(rule, False, self.horizon)
+                self.memory.replace(rule)
             surprised = True
             self.counts["surprises"] += 1
             events.append(Surprise(step, rule.id, before, after))
             events.extend(self._maintain(step, rule, before, after))
+        if self.forgetting is not None:
+            events.extend(self._forget(step, selected, before, after))
         if not selected or any(rule.explore for rule in selected):
             events.extend(self._create(step, before, action, after, _told(selected)))
         if self.experience is not None:
@@ -197,6 +219,20 @@ class Learner:
         events: list[Event] = [RuleRefined(step, result.failed, result.complement, result.reason)]
         return events + self._abstract(step, result.failed, result.complement, before, after)
 
+    def _forget(self, step: int, selected: Sequence[Rule], before: Observation, after: Observation) -> list[Event]:
+        assert self.forgetting is not None
+        events: list[Event] = []
+        for chosen in selected:
+            rule = self.memory.get(chosen.id)
+            if rule is None or not self.forgetting.due(rule):
+                continue
+            complement = self.memory.get(rule.complement) if rule.complement is not None else None
+            done = forget(self.memory, rule.id)
+            if self.verify and complement is not None and done.repaired is not None:
+                _verify_forgetting(rule, complement, done.repaired, before, after)
+            events.append(RuleForgotten(step, rule, done.repaired, tuple(r.id for r in done.abstract)))
+        return events
+
     def _abstract(self, step: int, first: Rule, second: Rule, before: Observation, after: Observation) -> list[Event]:
         existing = self.memory.abstraction_of((first.id, second.id))
         rule_id = existing.id if existing is not None else self._peek_id()
@@ -266,3 +302,9 @@ def _verify_abstraction(pair: tuple[Rule, Rule], rule: Rule, before: Observation
     from sbl_engine.prover.theorems import abstraction_identity
 
     abstraction_identity(pair, rule, sensors=_sensors(before, after)).raise_if_violated()
+
+
+def _verify_forgetting(rule: Rule, complement: Rule, repaired: Rule, before: Observation, after: Observation) -> None:
+    from sbl_engine.prover.forgetting import forgetting_identity
+
+    forgetting_identity(rule, complement, repaired, sensors=_sensors(before, after)).raise_if_violated()

@@ -28,6 +28,7 @@ __all__ = [
     "PredictionSucceeded",
     "RuleAbstracted",
     "RuleCreated",
+    "RuleForgotten",
     "RuleRefined",
     "RuleSplit",
     "Source",
@@ -126,6 +127,20 @@ class RuleAbstracted:
 
 
 @dataclass(frozen=True, slots=True)
+class RuleForgotten:
+    """``rule``'s success rate fell below the forgetting threshold: it was removed (issue 9).
+
+    ``repaired`` is its complement made an unsplit rule (``None`` when it had
+    none); ``abstract`` are the ids of the abstract rules removed with it.
+    """
+
+    step: int
+    rule: Rule
+    repaired: Rule | None
+    abstract: tuple[str, ...]
+
+
+@dataclass(frozen=True, slots=True)
 class PlanFound:
     """The planner found a plan to the goal."""
 
@@ -148,7 +163,8 @@ class PlanAbandoned:
     ``reason`` is ``surprise``, ``diverged`` (the outcome was not the expected
     one), ``conditions`` (the next step's rules no longer match), ``operator``
     (the operator chose another action), ``goal`` (the goal changed),
-    ``moved`` (the robot was moved from outside) or ``finished`` (the plan ran
+    ``moved`` (the robot was moved from outside), ``forgotten`` (a rule a later
+    step relies on was forgotten) or ``finished`` (the plan ran
     out before the goal was seen).
     """
 
@@ -183,6 +199,7 @@ Event = (
     | RuleSplit
     | RuleRefined
     | RuleAbstracted
+    | RuleForgotten
     | PlanFound
     | PlanNotFound
     | PlanAbandoned

@@ -148,6 +148,20 @@ class RuleMemory:
         self._unindex(old)
         self._store(rule)
 
+    def remove(self, rule_id: str) -> Rule:
+        """Take the rule with ``rule_id`` out of the store (forgetting); the rule removed.
+
+        Raises:
+            ModelError: no rule has that id.
+        """
+        rule = self._rules.get(rule_id)
+        if rule is None:
+            raise ModelError(f"rule {rule_id} is not stored")
+        self._unindex(rule)
+        del self._rules[rule_id]
+        del self._position[rule_id]
+        return rule
+
     def _store(self, rule: Rule) -> None:
         key = (rule.action, rule.abstract, nnf(rule.conditions), nnf(rule.predictions))
         entry = _Entry(

@@ -21,6 +21,10 @@ it is only once it is seen. Each uncertain feature counted on costs
 ``uncertainty_cost``, so a plan that knows is preferred to one that hopes; the
 agent replans when it sees the outcome.
 
+With success rates on (issue 9), a step also pays ``reliability_cost`` times
+the doubt of the rules it relies on (``1 - reliability``), so that of two
+plans of one length the one on rules that held more often comes first.
+
 The search is bounded by a node budget and a plan length, and deterministic:
 actions are tried in the environment's order, rules in learning order, and
 ties broken by insertion order. The caller may list transitions that failed
@@ -90,12 +94,16 @@ class PlannerSettings:
         max_length: the longest plan considered.
         abstract: use abstract rules (section VI.G) as well as prediction rules.
         uncertainty_cost: what a plan pays for each uncertain feature it counts on to match a goal scene.
+        reliability_cost: what a step pays for each rule it relies on, times the rule's doubt
+            ``1 - reliability`` (its Laplace-smoothed failure rate, issue 9's success rates); 0
+            (default) plans as the paper does, every rule trusted alike.
     """
 
     budget: int = 600
     max_length: int = 30
     abstract: bool = True
     uncertainty_cost: float = 1.0
+    reliability_cost: float = 0.0
 
 
 DEFAULT_SETTINGS = PlannerSettings()
@@ -244,6 +252,7 @@ def search(
     frontier: list[tuple[float, int, int, _Key, bool]] = [(0.0, 0, 0, root, False)]
     counter = 1
     expanded = 0
+    doubt: dict[_Key, float] = {root: 0.0}
     while frontier and expanded < settings.budget:
         _, cost, _, key, is_goal = heapq.heappop(frontier)
         if cost > best[key]:
@@ -254,14 +263,25 @@ def search(
             continue
         expanded += 1
         for step, reached in _successors(index, key, actions, forecaster, settings.abstract, avoid):
-            if best.get(reached, settings.max_length + 1) <= cost + 1:
+            known = best.get(reached, settings.max_length + 1)
+            extra = doubt[key] + settings.reliability_cost * _doubt(index, step) if settings.reliability_cost else 0.0
+            if known < cost + 1 or (known == cost + 1 and (not settings.reliability_cost or doubt[reached] <= extra)):
                 continue
             best[reached] = cost + 1
             parent[reached] = (key, step)
             done, weight = target.judge(reached)
+            if settings.reliability_cost:
+                doubt[reached] = extra
+                weight += extra
             heapq.heappush(frontier, (cost + 1 + weight, cost + 1, counter, reached, done))
             counter += 1
     return SearchResult(None, expanded)
+
+
+def _doubt(index: RuleIndex, step: PlanStep) -> float:
+    """How much the step's rules are to be doubted: the sum of their Laplace-smoothed failure rates."""
+    rules = (index.get(rule_id) for rule_id in step.rules)
+    return sum(1.0 - rule.reliability for rule in rules if rule is not None)
 
 
 def _unwind(parent: dict[_Key, tuple[_Key, PlanStep]], last: _Key) -> Plan:

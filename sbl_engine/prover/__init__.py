@@ -9,7 +9,8 @@ negated property unsatisfiable) or a counterexample that the evaluator of
 * :mod:`~sbl_engine.prover.queries`: ``satisfiable``, ``valid``, ``equivalent``,
   ``implies``, ``disjoint``, ``partitions``;
 * :mod:`~sbl_engine.prover.theorems`: the identities of rule splitting,
-  refinement and abstraction on concrete rules, and model checking.
+  refinement and abstraction on concrete rules, and model checking;
+* :mod:`~sbl_engine.prover.forgetting`: the identity of forgetting a rule (issue 9).
 
 ``docs/semantics.md`` states what is decided and how.
 
@@ -18,6 +19,7 @@ negated property unsatisfiable) or a counterexample that the evaluator of
 False
 """
 
+from .forgetting import forgetting_identity
 from .formula import AllOf, AnyOf, Formula, Holds, Neg, Same, evaluate
 from .queries import Proof, Result, disjoint, equivalent, implies, partitions, prove, satisfiable, valid
 from .solver import Decision, ProverError, decide
@@ -54,6 +56,7 @@ __all__ = [
     "disjoint",
     "equivalent",
     "evaluate",
+    "forgetting_identity",
     "implies",
     "model_problems",
     "pair_identity",

@@ -35,6 +35,7 @@ from ..learner.events import (
     PredictionSucceeded,
     RuleAbstracted,
     RuleCreated,
+    RuleForgotten,
     RuleRefined,
     RuleSplit,
     Surprise,
@@ -94,6 +95,8 @@ def format_event(event: Event, rules: Mapping[str, Rule] | None = None) -> str:
         return f"Refined on {event.reason}: {format_rule(event.rule)} | {format_rule(event.complement)}"
     if isinstance(event, RuleAbstracted):
         return f"Abstracted: {format_rule(event.rule)}"
+    if isinstance(event, RuleForgotten):
+        return _forgotten(event)
     if isinstance(event, PlanFound):
         return f"Plan found: {', '.join(event.plan.actions) or 'nothing to do'} ({len(event.plan)} actions)"
     if isinstance(event, PlanNotFound):
@@ -105,6 +108,16 @@ def format_event(event: Event, rules: Mapping[str, Rule] | None = None) -> str:
     if isinstance(event, GoalReached):
         return "Goal reached by the plan" if event.by_plan else "Goal reached"
     raise TypeError(f"not a learner event: {type(event).__name__}")
+
+
+def _forgotten(event: RuleForgotten) -> str:
+    rule = event.rule
+    line = f"Forgot rule {rule.id} ({rule.successes} of {rule.trials} predictions held)"
+    if event.repaired is not None:
+        line += f"; its complement is now {format_rule(event.repaired)}"
+    if event.abstract:
+        line += f"; abstract rules {', '.join(event.abstract)} go with it"
+    return line
 
 
 def format_counters(counters: Counters) -> str:
@@ -123,6 +136,11 @@ def remember_rules(rules: dict[str, Rule], event: Event) -> None:
     elif isinstance(event, (RuleSplit, RuleRefined)):
         rules[event.rule.id] = event.rule
         rules[event.complement.id] = event.complement
+    elif isinstance(event, RuleForgotten):
+        for rule_id in (event.rule.id, *event.abstract):
+            rules.pop(rule_id, None)
+        if event.repaired is not None:
+            rules[event.repaired.id] = event.repaired
 
 
 class EventPrinter:

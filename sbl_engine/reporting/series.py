@@ -70,6 +70,11 @@ def counters_from_trace(
 def _count(record: TraceRecord, counts: dict[str, int], known: set[str]) -> None:
     for name in _TALLIES.get(record["event"], ()):
         counts[name] += 1
+    if record["event"] == "RuleForgotten":
+        gone = [rule_id for rule_id in record.get("abstract", ()) if rule_id in known]
+        known.difference_update(gone)
+        counts["rules"] -= 1 + len(gone)
+        counts["abstract_rules"] -= len(gone)
     if record["event"] == "RuleAbstracted":
         rule_id = _abstract_id(record)
         if rule_id not in known:

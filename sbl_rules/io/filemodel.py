@@ -37,7 +37,7 @@ from .filetypes import (
     StrictModel,
     shown,
 )
-from .learnerfile import LearnerV1
+from .learnerfile import Count, LearnerV1
 from .located import custom_error
 
 __all__ = [
@@ -86,6 +86,10 @@ class RuleV1(StrictModel):
     """The observation before the last successful application."""
     after_past: ObservationV1 | None = None
     """The observation after the last successful application."""
+    trials: Count = 0
+    """How many times the rule was selected and validated while its learner counted (success rates)."""
+    successes: Count = 0
+    """How many of those trials its predictions held (at most trials)."""
 
     @model_validator(mode="after")
     def _consistent(self) -> RuleV1:
@@ -99,6 +103,9 @@ class RuleV1(StrictModel):
         if (self.before_past is None) != (self.after_past is None):
             present = "before_past" if self.before_past is not None else "after_past"
             problems.append(((present,), f"rule {self.id}: before_past and after_past go together", None, None))
+        if self.successes > self.trials:
+            message = f"rule {self.id}: successes ({self.successes}) exceed trials ({self.trials})"
+            problems.append((("successes",), message, None, None))
         if problems:
             raise custom_error("", problems)
         return self
@@ -116,6 +123,8 @@ class RuleV1(StrictModel):
             explore=self.explore,
             before_past=self.before_past.to_ast() if self.before_past is not None else None,
             after_past=self.after_past.to_ast() if self.after_past is not None else None,
+            trials=self.trials,
+            successes=self.successes,
         )
 
     @classmethod
@@ -132,6 +141,8 @@ class RuleV1(StrictModel):
             explore=rule.explore,
             before_past=ObservationV1.from_ast(rule.before_past) if rule.before_past is not None else None,
             after_past=ObservationV1.from_ast(rule.after_past) if rule.after_past is not None else None,
+            trials=rule.trials,
+            successes=rule.successes,
         )
 
     def to_data(self) -> dict[str, Any]:
@@ -153,6 +164,10 @@ class RuleV1(StrictModel):
         if self.before_past is not None and self.after_past is not None:
             data["before_past"] = self.before_past.to_data()
             data["after_past"] = self.after_past.to_data()
+        if self.trials:
+            data["trials"] = self.trials
+        if self.successes:
+            data["successes"] = self.successes
         return data
 
 

@@ -16,12 +16,16 @@ string), blank lines are ignored. A line is a rule in the notation of
 
     @instance 1 before {RedWall: 1200 160 70, WhiteFloor: 9000 160 200, Range: 190} after {RedWall: 1500 160 70}
 
+    @record 1 9 7
+
     @learner {"seed": 7, "rng_state": 1234, "rng_inc": 5679, ...}
 
 Header directives are optional, each at most once, anywhere in the file; a
 missing one takes the :class:`~sbl_rules.model.WorldModel` default. A rule
 without a label takes its 1-based position among the file's rule lines as
-its id, or the next integer no other rule uses. ``@learner`` carries the
+its id, or the next integer no other rule uses. ``@record ID TRIALS
+SUCCESSES`` gives a rule's success record (issue 9's success rates), written
+only for rules whose learner counted. ``@learner`` carries the
 saved state of the learner that made the model, as the canonical one-line
 JSON of the ``learner`` section of a YAML or JSON file
 (:mod:`sbl_rules.io.learnerfile`), so that converting between the three
@@ -50,7 +54,7 @@ from .printer import format_observation, format_rule
 
 __all__ = ["DIRECTIVES", "dumps_sbl", "learner_json", "loads_sbl"]
 
-DIRECTIVES = ("format", "actions", "priority", "provenance", "instance", "learner")
+DIRECTIVES = ("format", "actions", "priority", "provenance", "instance", "record", "learner")
 """The directives of a ``.sbl`` file, in the order a canonical file writes them."""
 
 _HEADER = "# sbl world model"
@@ -59,6 +63,7 @@ _BARE = re.compile(r'[^\s"#=\\]+\Z')
 _PAIR = re.compile(r'\s*(?P<key>[A-Za-z_]\w*)=(?P<value>"(?:[^"\\]|\\.)*"|[^\s"]*)')
 _SEED = re.compile(r"[+-]?[0-9]{1,4000}\Z")
 _VERSION = re.compile(r"[0-9]{1,9}\Z")
+_COUNT = re.compile(r"[0-9]{1,18}\Z")
 _PROVENANCE_KEYS = {"world": "world", "seed": "seed", "sbl": "sbl_version"}
 
 
@@ -84,7 +89,8 @@ def dumps_sbl(model: WorldModel) -> str:
     ``@actions``, ``@priority``, ``@provenance``, every one always written),
     when there are rules a blank line and the rules in model order, and, when any rule records its
     last successful instance, a blank line and one ``@instance`` line a rule
-    in rule order; when the model carries a learner state, a blank line and
+    in rule order; when any rule has a success record, a blank line and one
+    ``@record`` line a rule in rule order; when the model carries a learner state, a blank line and
     its ``@learner`` line.
     """
     provenance = model.provenance
@@ -107,6 +113,10 @@ def dumps_sbl(model: WorldModel) -> str:
     if instances:
         lines.append("")
         lines += [_instance_line(rule) for rule in instances]
+    records = [rule for rule in model.rules if rule.trials or rule.successes]
+    if records:
+        lines.append("")
+        lines += [f"@record {rule.id} {rule.trials} {rule.successes}" for rule in records]
     if model.learner is not None:
         lines += ["", f"@learner {learner_json(model.learner)}"]
     return "\n".join(lines) + "\n"
@@ -151,6 +161,7 @@ class _Reader:
         self.sites: list[tuple[int, RuleSite]] = []
         self.rule_lines = 0
         self.instances: list[tuple[int, Token, Observation, Observation]] = []
+        self.records: list[tuple[int, str, int, int, int]] = []
         self.learner: LearnerState | None = None
         self.learner_site: tuple[Locator, int, int] | None = None
 
@@ -187,6 +198,10 @@ class _Reader:
             return
         if name == "instance":
             self.instance(number, content)
+            return
+        if name == "record":
+            args = [(m.group(), m.start() + 1) for m in _WORD.finditer(content, word.end())]  # type: ignore[union-attr]
+            self.record(number, column, args)
             return
         if name in self.seen:
             self.fail(number, column, f"@{name} is given twice (first on line {self.seen[name]})")
@@ -286,6 +301,18 @@ class _Reader:
             return
         self.instances.append((number, id_token, before, after))
 
+    def record(self, number: int, column: int, args: list[tuple[str, int]]) -> None:
+        usage = "@record takes a rule id, its trials and its successes, e.g. @record 3 9 7"
+        if len(args) != 3:
+            self.fail(number, args[3][1] if len(args) > 3 else column, usage)
+            return
+        (rule_id, where), (trials, at_trials), (successes, at_successes) = args
+        for word, at in ((trials, at_trials), (successes, at_successes)):
+            if not _COUNT.match(word):
+                self.fail(number, at, f"{usage}; {word!r} is not a count (an integer of at least 0)")
+                return
+        self.records.append((number, rule_id, where, int(trials), int(successes)))
+
     def number_unlabelled(self) -> None:
         """Give each unlabelled rule its position, or the next integer no rule uses."""
         used = {site.rule.id for _line, site in self.sites if site.labelled}
@@ -315,6 +342,18 @@ class _Reader:
                 attached[rule_id] = number
                 index = index_of[rule_id]
                 rules[index] = dataclasses.replace(rules[index], before_past=before, after_past=after)
+        recorded: dict[str, int] = {}
+        for number, rule_id, column, trials, successes in self.records:
+            if rule_id not in index_of:
+                self.fail(number, column, f"@record names rule {rule_id}, which this file does not define")
+            elif rule_id in recorded:
+                self.fail(number, column, f"rule {rule_id} has a second @record (first on line {recorded[rule_id]})")
+            elif successes > trials:
+                self.fail(number, column, f"@record {rule_id}: successes ({successes}) exceed trials ({trials})")
+            else:
+                recorded[rule_id] = number
+                index = index_of[rule_id]
+                rules[index] = dataclasses.replace(rules[index], trials=trials, successes=successes)
         return rules
 
     def model_problems(self, draft: _Draft) -> None:
