@@ -3,8 +3,9 @@
 A :class:`Rule` is ``conditions -> action -> predictions`` with its
 bookkeeping: the id of its complementary rule after a split, whether it is an
 abstract rule (used by the planner only) and the pair it was abstracted from,
-whether it is flagged for further exploration (section VII.I), and its last
-successful instance ("before past" and "after past").
+whether it is flagged for further exploration (section VII.I), its last
+successful instance ("before past" and "after past"), and, when its learner
+counts them (issue 9's success rates), its trials and successes.
 
 A rule may be *probabilistic* (section VIII, where the sensors cannot
 disambiguate): it carries alternative predictions, :class:`Branch` es, each
@@ -112,6 +113,9 @@ class Rule:
             (at least :data:`MIN_BRANCHES`); ``predictions`` is then exactly their
             disjunction and the first branch is what the rule predicted before it
             became probabilistic (:attr:`base_predictions`). Empty for every other rule.
+        trials: how many times the rule was selected and validated while its learner counted
+            (its predictions were put to the test); 0 when nobody counted.
+        successes: how many of those trials its predictions held (at most ``trials``).
     """
 
     id: str
@@ -125,6 +129,8 @@ class Rule:
     before_past: Observation | None = None
     after_past: Observation | None = None
     branches: tuple[Branch, ...] = ()
+    trials: int = 0
+    successes: int = 0
 
     def __post_init__(self) -> None:
         check_rule_id(self.id)
@@ -151,6 +157,12 @@ class Rule:
                 raise ModelError(f"rule {self.id}: {name} must be an Observation")
         if (self.before_past is None) != (self.after_past is None):
             raise ModelError(f"rule {self.id}: before_past and after_past go together")
+        for name in ("trials", "successes"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+                raise ModelError(f"rule {self.id}: {name} must be an integer of at least 0, not {value!r}")
+        if self.successes > self.trials:
+            raise ModelError(f"rule {self.id}: successes ({self.successes}) exceed trials ({self.trials})")
         if self.branches:
             self._check_branches()
 
@@ -190,14 +202,19 @@ class Rule:
         return self.branches[0].prediction if self.branches else self.predictions
 
     @property
-    def trials(self) -> int:
+    def branch_trials(self) -> int:
         """The outcomes the branches counted (0 for a rule without branches)."""
         return sum(branch.count for branch in self.branches)
 
     def frequencies(self) -> tuple[float, ...]:
-        """Each branch's observed frequency, ``count / trials``, in branch order."""
-        total = self.trials
+        """Each branch's observed frequency, ``count / branch_trials``, in branch order."""
+        total = self.branch_trials
         return tuple(branch.count / total for branch in self.branches)
+
+    @property
+    def reliability(self) -> float:
+        """The Laplace-smoothed success rate ``(successes + 1) / (trials + 2)``: 0.5 before any trial."""
+        return (self.successes + 1) / (self.trials + 2)
 
 
 @dataclass(frozen=True, slots=True)

@@ -84,7 +84,7 @@ def test_a_probabilistic_rule_predicts_the_disjunction_of_its_branches():
     assert rule.branches == (Branch(grow, 7), Branch(stop, 3))
     assert rule.predictions == Or(grow, stop)
     assert rule.base_predictions == grow
-    assert rule.trials == 10
+    assert rule.branch_trials == 10
     assert rule.frequencies() == (0.7, 0.3)
 
 
@@ -111,7 +111,7 @@ def test_a_branch_counts_at_least_one_outcome():
 @FAST
 @given(probabilistic_rules())
 def test_branch_frequencies_sum_to_one_and_counts_to_the_trials(rule):
-    assert rule.trials == sum(branch.count for branch in rule.branches) >= len(rule.branches)
+    assert rule.branch_trials == sum(branch.count for branch in rule.branches) >= len(rule.branches)
     assert sum(rule.frequencies()) == pytest.approx(1.0)
     assert rule.predictions == Or(*(branch.prediction for branch in rule.branches))
 
@@ -182,7 +182,7 @@ def test_a_file_whose_then_is_not_the_disjunction_of_its_branches_is_located():
 def test_an_outcome_is_counted_once_on_the_first_branch_that_held(rule, before, after):
     counted = count_outcome(rule, before, after)
     index = held_branch(rule, before, after)
-    assert counted.trials == rule.trials + (index is not None)
+    assert counted.branch_trials == rule.branch_trials + (index is not None)
     assert (index is not None) == holds_on_pair(rule.predictions, before, after)
     if index is not None:
         assert holds_on_pair(rule.branches[index].prediction, before, after)
@@ -197,7 +197,7 @@ def test_becoming_probabilistic_keeps_the_old_prediction_and_describes_the_outco
     if branched is None:
         return
     assert branched.base_predictions == rule.predictions
-    assert branched.trials == 2
+    assert branched.branch_trials == 2
     assert holds_on_pair(branched.branches[-1].prediction, before, after)
     assert holds_on_pair(branched.predictions, branched.before_past, branched.after_past)
     assert implies(rule.predictions, branched.predictions).holds
@@ -214,7 +214,7 @@ def test_a_surprise_adds_a_branch_that_the_outcome_satisfies(rule, before, after
         assert new_branch(rule, before, after, DEFAULT_PRIORITY) is None
         return
     assert grown.branches[:-1] == rule.branches
-    assert grown.trials == rule.trials + 1
+    assert grown.branch_trials == rule.branch_trials + 1
     assert holds_on_pair(grown.predictions, before, after)
     assert branch_identity(rule, grown).holds
     assert add_branch(rule, before, after, DEFAULT_PRIORITY, max_branches=len(rule.branches)) is None
@@ -330,7 +330,7 @@ def test_without_branching_the_coin_gives_unexplained_surprises_and_with_it_freq
     assert check_model(agent.to_model()) == []
     for rule in probabilistic_rules_:
         assert sum(rule.frequencies()) == pytest.approx(1.0)
-        assert rule.trials == _outcomes_since_branching(on, rule.id)
+        assert rule.branch_trials == _outcomes_since_branching(on, rule.id)
     surprises = sum(isinstance(event, Surprise) for event in on)
     assert surprises < sum(isinstance(event, Surprise) for event in off)
 

@@ -30,6 +30,7 @@ import numpy as np
 from sbl_engine.learner import Agent, Event, GoalReached, Operator, PlanFound, Surprise
 from sbl_engine.learner.acting import ActionContext
 from sbl_engine.learner.branching import Branching
+from sbl_engine.learner.forgetting import RELIABILITY_COST, Forgetting
 from sbl_engine.learner.surprise import Significance
 from sbl_engine.planning.goals import GoalScene
 from sbl_engine.planning.planner import PlannerSettings
@@ -51,6 +52,7 @@ __all__ = [
     "ScriptedOperator",
     "VisionOnly",
     "environment_for",
+    "reliability_settings",
     "robot_significance",
     "run_learning",
     "scripted_operator",
@@ -280,6 +282,8 @@ def run_learning(
     branching: Branching | None = None,
     priority_learning: str | None = None,
     feature_abstraction: bool = False,
+    success_rates: bool = False,
+    forgetting: Forgetting | None = None,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -318,6 +322,10 @@ def run_learning(
             :mod:`sbl_engine.learner.priority`); ``None``: the preset's order as given.
         feature_abstraction: the agent instantiates its feature schemas for features an action's
             rules do not name yet (``Agent(feature_abstraction=True)``, :mod:`sbl_engine.learner.transfer`).
+        success_rates: count rules' trials and successes and plan preferring reliable rules
+            (issue 9; the planner's ``reliability_cost`` is :data:`~sbl_engine.learner.forgetting.RELIABILITY_COST`).
+        forgetting: forget unreliable rules (issue 9, :class:`~sbl_engine.learner.Forgetting`).
+            Neither is saved with the model: a continued run must be given the same switches.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -350,9 +358,9 @@ def run_learning(
         settings["priority_learning"] = priority_learning
     if feature_abstraction:
         settings["feature_abstraction"] = True
+    settings.update(reliability_settings(success_rates, forgetting, planner if planner is not None else ROBOT_PLANNER))
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)
-    settings["planner"] = planner if planner is not None else ROBOT_PLANNER
     if resume is not None and resume.learner is not None:
         agent = Agent.resume(resume, None, robot, **settings)
         if saved is None:
@@ -366,6 +374,20 @@ def run_learning(
     if run.assigned and agent.goal is None:
         first = max_actions
     return _live(agent, run, first, on_event, checkpoint, start)
+
+
+def reliability_settings(
+    success_rates: bool, forgetting: Forgetting | None, planner: PlannerSettings = ROBOT_PLANNER
+) -> dict[str, object]:
+    """The agent's keyword arguments for issue 9's switches, with ``planner`` (given a
+    ``reliability_cost`` when success rates are on); only the planner when both are off."""
+    settings: dict[str, object] = {"planner": planner}
+    if success_rates:
+        settings["success_rates"] = True
+        settings["planner"] = replace(planner, reliability_cost=RELIABILITY_COST)
+    if forgetting is not None:
+        settings["forgetting"] = forgetting
+    return settings
 
 
 @dataclass(slots=True)

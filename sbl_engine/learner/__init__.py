@@ -10,6 +10,7 @@
 * :mod:`.branching` — probabilistic rules where no reason explains a surprise (VIII);
 * :mod:`.priority` — learning creation's operator priority (VIII, optional);
 * :mod:`.transfer` — feature abstraction: schema rules tried on a new feature (VIII, optional);
+* :mod:`.forgetting` — success rates and forgetting (issue 9, beyond the paper);
 * :mod:`.cycle` — one learning cycle (lines 14, 18-31 of Algorithm 1);
 * :mod:`.acting` — action selection: exploration, the plan, an operator;
 * :mod:`.agent` — the loop of Algorithm 1 with goals and planning;
@@ -33,11 +34,13 @@ from .events import (
     RuleAbstracted,
     RuleBranched,
     RuleCreated,
+    RuleForgotten,
     RuleRefined,
     RuleSplit,
     Surprise,
     SurpriseUnexplained,
 )
+from .forgetting import Forgetting
 from .memory import RuleMemory
 from .state import Counters, LearnerState
 from .surprise import Significance
@@ -50,6 +53,7 @@ __all__ = [
     "Counters",
     "CycleOutcome",
     "Event",
+    "Forgetting",
     "GoalReached",
     "GoalSet",
     "Learner",
@@ -63,6 +67,7 @@ __all__ = [
     "RuleAbstracted",
     "RuleBranched",
     "RuleCreated",
+    "RuleForgotten",
     "RuleMemory",
     "RuleRefined",
     "RuleSplit",

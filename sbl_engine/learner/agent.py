@@ -41,8 +41,20 @@ from ..planning.planner import DEFAULT_SETTINGS, Plan, PlannerSettings, PlanStep
 from .acting import EXPLORATION, ActionContext, Operator, Pending, consult, explore
 from .branching import Branching
 from .cycle import Learner
-from .events import ActionChosen, Event, GoalReached, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Source, Surprise
+from .events import (
+    ActionChosen,
+    Event,
+    GoalReached,
+    GoalSet,
+    PlanAbandoned,
+    PlanFound,
+    PlanNotFound,
+    RuleForgotten,
+    Source,
+    Surprise,
+)
 from .evidence import Experience
+from .forgetting import Forgetting, counted
 from .memory import RuleMemory
 from .priority import OperatorRecord
 from .state import COUNTED, Counters, LearnerState, generator, generator_fields
@@ -99,6 +111,14 @@ class Agent:
             experienced) the rules of that action's feature schemas — rules the same up to a renaming
             of the feature, over two or more features (:mod:`sbl_rules.roles`) — that hold on the
             instance, as if learned (:mod:`.transfer`). Off by default (the paper's learner).
+        success_rates: count every rule's trials and successes, saved in the model (issue 9,
+            :mod:`.forgetting`); abstract rules count the plan steps that relied on them. The
+            planner prefers reliable rules when its settings give a ``reliability_cost``.
+            Off (default), models are saved exactly as the paper's learner saves them.
+        forgetting: forget a rule whose success rate falls below the threshold after enough
+            trials, repairing its complement (counts as ``success_rates`` does); ``None``
+            (default) keeps every rule, as the paper does. Neither switch is saved: give the
+            same ones to :meth:`resume`.
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -128,6 +148,8 @@ class Agent:
         branching: Branching | None = None,
         priority_learning: str | None = None,
         feature_abstraction: bool = False,
+        success_rates: bool = False,
+        forgetting: Forgetting | None = None,
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
@@ -154,6 +176,8 @@ class Agent:
             branching=branching,
             operators=OperatorRecord(per_action=priority_learning == "action") if priority_learning else None,
             feature_abstraction=feature_abstraction,
+            counting=success_rates,
+            forgetting=forgetting,
         )
         self._exploration, self._operator = exploration, operator
         self._matcher: SceneMatcher = matcher if matcher is not None else ToleranceMatcher()
@@ -194,7 +218,7 @@ class Agent:
         pose it had; ``settings`` are the keyword arguments of the constructor
         that are not saved (exploration, operator, verify, matcher, planner,
         semantic_duplicates, patience, detour, significance, reasons, branching,
-        priority_learning, feature_abstraction).
+        priority_learning, feature_abstraction, success_rates, forgetting).
 
         Raises:
             ModelError: no state is given and the model carries none.
@@ -346,9 +370,31 @@ class Agent:
         outcome = self._learner.learn(step, before, action, after, selected)
         self._publish(events, *outcome.events)
         self._observation = after
+        if plan_step is not None and self._learner.counting:
+            self._count_transitions(plan_step, after)
         if not self._check_goal(step, after, source == "plan", events) and plan_step is not None:
             self._follow(step, plan_step, _relied_on_surprised(plan_step, outcome.events), before, after, events)
+        forgotten = frozenset(
+            rule_id for e in outcome.events if isinstance(e, RuleForgotten) for rule_id in (e.rule.id, *e.abstract)
+        )
+        if forgotten:
+            self._drop_forgotten(step, forgotten, events)
         return tuple(events)
+
+    def _count_transitions(self, done: PlanStep, after: Observation) -> None:
+        """Count a trial of each abstract rule the plan step relied on; a success when the outcome was expected."""
+        success = self._matcher(after, settled(done.expected, done.uncertain, after))
+        for rule_id in done.rules:
+            rule = self._memory.get(rule_id)
+            if rule is not None and rule.abstract:
+                self._memory.replace(counted(rule, success, self._learner.horizon))
+
+    def _drop_forgotten(self, step: int, forgotten: frozenset[str], events: list[Event]) -> None:
+        """Forget the plan steps and failed transitions that name forgotten rules."""
+        self._failed = [(obs, ids) for obs, ids in self._failed if not forgotten.intersection(ids)]
+        if any(forgotten.intersection(plan_step.rules) for plan_step in self._plan):
+            self._plan = []
+            self._publish(events, PlanAbandoned(step, "forgotten"))
 
     def run(self, max_actions: int, *, until_goal: bool = False) -> Counters:
         """Perform up to ``max_actions`` actions; with ``until_goal``, stop when a goal is reached."""

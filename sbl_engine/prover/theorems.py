@@ -370,7 +370,7 @@ def branch_identity(old: Rule, new: Rule, *, sensors: Iterable[str] = ()) -> Ver
     outcome more is counted (two when it just became probabilistic: its last
     success and this outcome).
     """
-    counted = new.trials == (old.trials + 1 if old.branches else 2)
+    counted = new.branch_trials == (old.branch_trials + 1 if old.branches else 2)
     structural = [
         *_branches_structure(new),
         (

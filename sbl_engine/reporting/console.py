@@ -36,6 +36,7 @@ from ..learner.events import (
     RuleAbstracted,
     RuleBranched,
     RuleCreated,
+    RuleForgotten,
     RuleRefined,
     RuleSplit,
     Surprise,
@@ -98,6 +99,8 @@ def format_event(event: Event, rules: Mapping[str, Rule] | None = None) -> str:
     if isinstance(event, RuleBranched):
         became = "became probabilistic" if event.new else "gained a branch"
         return f"Rule {event.rule.id} {became}, no reason explains the surprise: {format_rule(event.rule)}"
+    if isinstance(event, RuleForgotten):
+        return _forgotten(event)
     if isinstance(event, PlanFound):
         return f"Plan found: {', '.join(event.plan.actions) or 'nothing to do'} ({len(event.plan)} actions)"
     if isinstance(event, PlanNotFound):
@@ -109,6 +112,16 @@ def format_event(event: Event, rules: Mapping[str, Rule] | None = None) -> str:
     if isinstance(event, GoalReached):
         return "Goal reached by the plan" if event.by_plan else "Goal reached"
     raise TypeError(f"not a learner event: {type(event).__name__}")
+
+
+def _forgotten(event: RuleForgotten) -> str:
+    rule = event.rule
+    line = f"Forgot rule {rule.id} ({rule.successes} of {rule.trials} predictions held)"
+    if event.repaired is not None:
+        line += f"; its complement is now {format_rule(event.repaired)}"
+    if event.abstract:
+        line += f"; abstract rules {', '.join(event.abstract)} go with it"
+    return line
 
 
 def format_counters(counters: Counters) -> str:
@@ -127,6 +140,11 @@ def remember_rules(rules: dict[str, Rule], event: Event) -> None:
     elif isinstance(event, (RuleSplit, RuleRefined)):
         rules[event.rule.id] = event.rule
         rules[event.complement.id] = event.complement
+    elif isinstance(event, RuleForgotten):
+        for rule_id in (event.rule.id, *event.abstract):
+            rules.pop(rule_id, None)
+        if event.repaired is not None:
+            rules[event.repaired.id] = event.repaired
 
 
 class EventPrinter:

@@ -38,7 +38,7 @@ from .filetypes import (
     StrictModel,
     shown,
 )
-from .learnerfile import LearnerV1
+from .learnerfile import Count, LearnerV1
 from .located import custom_error
 
 __all__ = [
@@ -104,6 +104,10 @@ class RuleV1(StrictModel):
     branches: tuple[BranchV1, ...] = ()
     """For a probabilistic rule, its alternative outcomes with their counts (at least two); then
     ``then`` is their disjunction, and the first branch is what it predicted before. Absent otherwise."""
+    trials: Count = 0
+    """How many times the rule was selected and validated while its learner counted (success rates)."""
+    successes: Count = 0
+    """How many of those trials its predictions held (at most trials)."""
 
     @model_validator(mode="after")
     def _consistent(self) -> RuleV1:
@@ -118,6 +122,9 @@ class RuleV1(StrictModel):
             present = "before_past" if self.before_past is not None else "after_past"
             problems.append(((present,), f"rule {self.id}: before_past and after_past go together", None, None))
         problems.extend(self._branch_problems())
+        if self.successes > self.trials:
+            message = f"rule {self.id}: successes ({self.successes}) exceed trials ({self.trials})"
+            problems.append((("successes",), message, None, None))
         if problems:
             raise custom_error("", problems)
         return self
@@ -151,6 +158,8 @@ class RuleV1(StrictModel):
             before_past=self.before_past.to_ast() if self.before_past is not None else None,
             after_past=self.after_past.to_ast() if self.after_past is not None else None,
             branches=tuple(Branch(branch.then, branch.count) for branch in self.branches),
+            trials=self.trials,
+            successes=self.successes,
         )
 
     @classmethod
@@ -168,6 +177,8 @@ class RuleV1(StrictModel):
             before_past=ObservationV1.from_ast(rule.before_past) if rule.before_past is not None else None,
             after_past=ObservationV1.from_ast(rule.after_past) if rule.after_past is not None else None,
             branches=tuple(BranchV1(then=branch.prediction, count=branch.count) for branch in rule.branches),
+            trials=rule.trials,
+            successes=rule.successes,
         )
 
     def to_data(self) -> dict[str, Any]:
@@ -191,6 +202,10 @@ class RuleV1(StrictModel):
             data["after_past"] = self.after_past.to_data()
         if self.branches:
             data["branches"] = [branch.to_data() for branch in self.branches]
+        if self.trials:
+            data["trials"] = self.trials
+        if self.successes:
+            data["successes"] = self.successes
         return data
 
 
