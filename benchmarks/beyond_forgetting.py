@@ -52,8 +52,7 @@ from sbl_engine.experiments.robustness import run_scenario  # noqa: E402
 from sbl_engine.experiments.run import reliability_settings, run_learning  # noqa: E402
 from sbl_engine.learner import Agent, Forgetting, GoalReached, RuleForgotten, Surprise  # noqa: E402
 from sbl_engine.planning.goals import GoalScene  # noqa: E402
-from sbl_engine.symbolic_world import SymbolicWorld  # noqa: E402
-from sbl_rules import Observation  # noqa: E402
+from sbl_engine.symbolic_world import Rewired, SymbolicWorld  # noqa: E402
 
 WINDOW = 30
 """Actions either side of a change whose surprises are compared."""
@@ -70,28 +69,8 @@ ROBOT_VARIANTS = ("paper", "forget")
 """The variants run on the robot: without a goal the planner is not used, so ``rates`` is ``paper``
 exactly (counting is passive) and ``rates+forget`` is ``forget``; with one, the preference made
 planning several times slower on the symbolic box, beyond this benchmark's budget on the robot."""
-OPPOSITE = {"forward": "backward", "backward": "forward", "left": "right", "right": "left"}
 GOAL_POSES = ((2, 1, 0), (3, 2, 2), (2, 4, 4), (1, 2, 6))
 """Each wall seen from one cell away: the symbolic goal scenes, given in turn."""
-
-
-class Rewired:
-    """The symbolic box; after :attr:`rewired` is set, every action does its opposite."""
-
-    def __init__(self, world: SymbolicWorld) -> None:
-        self.world, self.rewired = world, False
-
-    @property
-    def actions(self) -> tuple[str, ...]:
-        return self.world.actions
-
-    def observe(self) -> Observation:
-        return self.world.observe()
-
-    def perform(self, action: str) -> None:
-        if self.rewired:
-            action = self.world.label(OPPOSITE[self.world.meaning(action)])
-        self.world.perform(action)
 
 
 def surprise_recovery(surprises: Sequence[int], change: int, window: int = WINDOW) -> int | None:

@@ -48,9 +48,11 @@ __all__ = [
     "FLOOR",
     "FLOOR_SIZE",
     "FULL",
+    "OPPOSITE",
     "RANGE",
     "WALLS",
     "Pose",
+    "Rewired",
     "SymbolicWorld",
     "wall_size",
 ]
@@ -214,3 +216,34 @@ class SymbolicWorld:
         if not 0 <= pose.heading < 8 or pose.heading % (8 // self.headings):
             raise ModelError(f"heading {pose.heading} is not one of this world's {self.headings} headings")
         return pose
+
+
+OPPOSITE = {"forward": "backward", "backward": "forward", "left": "right", "right": "left"}
+"""Each of the symbolic robot's motions and the one that undoes it."""
+
+
+class Rewired:
+    """A symbolic world that changes: once :attr:`rewired` is set, every action does its opposite.
+
+    The environment of the changing-world runs of issue 9's success rates and
+    forgetting (``docs/beyond/forgetting.md``): the rules learned before the
+    change all become wrong at once, and the learner must notice and relearn.
+    """
+
+    def __init__(self, world: SymbolicWorld) -> None:
+        self.world, self.rewired = world, False
+
+    @property
+    def actions(self) -> tuple[str, ...]:
+        """The wrapped world's action labels."""
+        return self.world.actions
+
+    def observe(self) -> Observation:
+        """What the wrapped world shows."""
+        return self.world.observe()
+
+    def perform(self, action: str) -> None:
+        """Perform ``action``, or its opposite once rewired."""
+        if self.rewired:
+            action = self.world.label(OPPOSITE[self.world.meaning(action)])
+        self.world.perform(action)

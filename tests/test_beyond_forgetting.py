@@ -25,7 +25,7 @@ from sbl_engine.prover.theorems import check_model
 from sbl_engine.reporting.console import format_event
 from sbl_engine.reporting.series import counters_from_trace
 from sbl_engine.reporting.trace import event_record
-from sbl_engine.symbolic_world import SymbolicWorld
+from sbl_engine.symbolic_world import Rewired, SymbolicWorld
 from sbl_rules import (
     Condition,
     LearnerState,
@@ -50,26 +50,6 @@ from sbl_rules.strategies import (
 FAR = Observation({"RedWall": (3600, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
 NEARER = Observation({"RedWall": (4800, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
 RED, FLOOR = Condition("RedWall", "%"), Condition("WhiteFloor", "%")
-OPPOSITE = {"forward": "backward", "backward": "forward", "left": "right", "right": "left"}
-
-
-class Rewired:
-    """The symbolic box whose actions, once ``rewire()`` is called, do their opposite (a world that changes)."""
-
-    def __init__(self, world: SymbolicWorld) -> None:
-        self.world, self.rewired = world, False
-
-    @property
-    def actions(self) -> tuple[str, ...]:
-        return self.world.actions
-
-    def observe(self) -> Observation:
-        return self.world.observe()
-
-    def perform(self, action: str) -> None:
-        if self.rewired:
-            action = self.world.label(OPPOSITE[self.world.meaning(action)])
-        self.world.perform(action)
 
 
 # The record on rules and in files

@@ -125,14 +125,6 @@ def supported_reason(
     false where they failed. The first candidate with the best score wins;
     with no remembered instance in the region this is :func:`~.surprise.reason`.
     """
-    region = experience.region(rule) if experience is not None else []
-    if not region:
+    if experience is None or not experience.region(rule):
         return reason(past, current, priority, significance)
-    outcomes = [validate(rule, before, after, significance) for before, after in region]
-    befores = [before for before, _ in region]
-    best: _Scored | None = None
-    for candidate in candidate_reasons(past, current, priority, significance, befores):
-        score = sum(condition_holds(candidate, obs) == held for obs, held in zip(befores, outcomes, strict=True))
-        if best is None or score > best.score:
-            best = _Scored(candidate, score)
-    return best.condition if best is not None else None
+    return reason_support(rule, past, current, priority, significance, experience).reason
