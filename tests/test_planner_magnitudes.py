@@ -5,7 +5,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sbl_engine.planning import GoalScene, PlannerSettings, ToleranceMatcher, search
-from sbl_engine.planning.magnitudes import FEATURE_MISMATCH, NearestInstances, carry, distance
+from sbl_engine.planning.magnitudes import FEATURE_MISMATCH, NearestInstances, carry, distance, within_readings
 from sbl_rules import Condition, Observation, Prediction, Rule
 from sbl_rules.strategies import observations
 
@@ -105,3 +105,33 @@ def test_a_bounded_distance_is_exact_below_the_bound_and_at_least_it_above(first
         assert bounded == pytest.approx(exact)
     else:
         assert bounded >= bound or bounded == pytest.approx(exact)
+
+
+def test_a_forecast_reading_stays_within_the_readings_remembered():
+    memory = NearestInstances(
+        [(Observation({}, {"Range": 72}), "B", Observation({}, {"Range": 100})), (FAR, "F", FAR_AFTER)]
+    )
+    assert memory.readings == {"Range": (72, 100)}
+    sensors = {"Range": 126, "Other": 5}
+    within_readings(sensors, memory.readings)
+    assert sensors == {"Range": 100, "Other": 5}
+
+
+def test_backing_away_from_a_wall_is_forecast_to_read_no_more_than_the_sensor_ever_read():
+    """Backing from 72 to 100 (nothing in range) was remembered; from 98 the same step would read 126.
+    The scene asks for 100 within 20: only a reading kept within the remembered ones can match it."""
+    near = Observation({"Red": (9000, 100, 60)}, {"Range": 72})
+    away = Observation({"Red": (6000, 100, 60)}, {"Range": 100})
+    back = Rule("1", Condition("Red", "%"), "BACKWARD", Prediction("Red", "<"), before_past=near, after_past=away)
+    start = Observation({"Red": (9100, 100, 60)}, {"Range": 98})
+    goal = GoalScene(Observation({"Red": (6000, 100, 60)}, {"Range": 100}))
+    result = search(
+        [back],
+        start,
+        goal,
+        ("BACKWARD",),
+        matcher=ToleranceMatcher(size=0.1, position=10, sensor=20),
+        settings=PlannerSettings(magnitudes="nearest", max_length=3),
+        experience=[(near, "BACKWARD", away)],
+    )
+    assert result.plan is not None and result.plan.actions == ("BACKWARD",)

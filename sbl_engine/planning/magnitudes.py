@@ -30,11 +30,11 @@ True
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Iterable
+from collections.abc import Collection, Iterable, Mapping
 
 from sbl_rules import Observation
 
-__all__ = ["FEATURE_MISMATCH", "NearestInstances", "carry", "distance"]
+__all__ = ["FEATURE_MISMATCH", "NearestInstances", "carry", "distance", "within_readings"]
 
 _POSITION_SCALE = 80.0
 _SENSOR_SCALE = 50.0
@@ -77,8 +77,14 @@ class NearestInstances:
 
     def __init__(self, experience: Iterable[tuple[Observation, str, Observation]]) -> None:
         self._by_action: dict[str, list[Instance]] = {}
+        self.readings: dict[str, tuple[float, float]] = {}
+        """Each sensor's lowest and highest reading in the remembered instances."""
         for before, action, after in experience:
             self._by_action.setdefault(action, []).append((before, after))
+            for seen in (before, after):
+                for name, reading in seen.sensors.items():
+                    low, high = self.readings.get(name, (reading, reading))
+                    self.readings[name] = (min(low, reading), max(high, reading))
         self._found: dict[tuple[str, Observation], tuple[int, Instance] | None] = {}
 
     def __len__(self) -> int:
@@ -99,6 +105,20 @@ class NearestInstances:
                 best, best_distance = (index, instances[index]), gap
         self._found[key] = best
         return best
+
+
+def within_readings(sensors: dict, readings: Mapping[str, tuple[float, float]]) -> None:
+    """Keep each forecast sensor reading (``sensors``, changed in place) within the lowest and highest
+    reading the sensor gave in the remembered instances (``readings``).
+
+    A range sensor reads at most its range: moving a reading of 98 by a remembered +28 forecasts 126, a
+    reading no instance ever gave, and a goal scene that reads the maximum (nothing in range) would
+    never be matched.
+    """
+    for name, reading in sensors.items():
+        bounds = readings.get(name)
+        if bounds is not None:
+            sensors[name] = min(max(reading, bounds[0]), bounds[1])
 
 
 def carry(

@@ -59,7 +59,7 @@ from sbl_rules.ast import Value
 from sbl_rules.ops import Op
 from sbl_rules.walkers import nnf
 
-from .magnitudes import NearestInstances, carry
+from .magnitudes import NearestInstances, carry, within_readings
 
 __all__ = [
     "MAX_ALTERNATIVES",
@@ -311,6 +311,8 @@ class Forecaster:
                     *(self._named_by(rule, index) for rule, index in zip(rules, pick, strict=True))
                 )
                 carry(observation, features, sensors, near[1], named)
+            if self._nearest is not None:
+                within_readings(sensors, self._nearest.readings)
             predicted = self._observation(features, sensors)
             key = (predicted, frozenset(appeared))
             if key in made:
@@ -346,6 +348,8 @@ class Forecaster:
         touched = self._plan(extra)[2]
         for effect in self._effects_for(extra, 0, near):
             effect(observation, more_features, more_sensors, more_appeared)
+        if self._nearest is not None:
+            within_readings(more_sensors, self._nearest.readings)
         if concrete and more_features == features and more_sensors == sensors:
             return None
         predicted = self._observation(more_features, more_sensors)
