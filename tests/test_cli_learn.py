@@ -32,6 +32,19 @@ def test_json_prints_the_runs_figures_as_the_last_line(capsys):
     assert figures["goal_reached"] is False and figures["plan_length"] is None
 
 
+def test_a_goal_in_view_when_given_counts_only_once_a_plan_reaches_it(capsys):
+    """Seed 9 already sees red-blue at action 60: by default the run goes on until a plan brings it back;
+    ``--until seen`` ends the run there, not by a plan (the paper's trial)."""
+    argv = ["learn", "--seed", "9", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "100", "--json"]
+    assert main(argv) == 0
+    pursued = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert pursued["seen_by_chance"] >= 1 and pursued["reached_by_plan"] is True
+    assert 60 < pursued["goal_at"] == pursued["actions"] <= 100
+    assert main([*argv, "--until", "seen"]) == 0
+    first = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert (first["goal_at"], first["actions"], first["reached_by_plan"], first["seen_by_chance"]) == (60, 60, False, 0)
+
+
 def test_without_json_the_trace_and_a_summary_are_printed(capsys):
     assert main(["learn", "--preset", "b", "--seed", "1", "--max-actions", "15"]) == 0
     lines = capsys.readouterr().out.splitlines()

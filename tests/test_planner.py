@@ -2,7 +2,7 @@
 
 import pytest
 
-from sbl_engine.learner import Agent, GoalReached, PlanAbandoned, PlanFound
+from sbl_engine.learner import Agent, GoalReached, GoalSeen, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Surprise
 from sbl_engine.planning import (
     GoalCondition,
     GoalScene,
@@ -17,7 +17,7 @@ from sbl_engine.planning import (
     settled,
 )
 from sbl_engine.symbolic_world import SymbolicWorld
-from sbl_rules import And, Condition, ModelError, Not, Observation, Or, Prediction, Rule
+from sbl_rules import And, Condition, ModelError, Not, Observation, Or, Prediction, Rule, WorldModel
 
 FAR = Observation({"RedWall": (3600, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
 NEARER = Observation({"RedWall": (4800, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
@@ -304,3 +304,78 @@ def test_plans_are_dropped_when_the_goal_changes(learned):
     assert any(isinstance(e, (PlanFound, GoalReached)) for e in events) or agent.goal is not None
     agent.set_goal(None)
     assert agent.goal is None and agent.plan is None
+
+
+class Corridor:
+    """A red wall that grows by 1200 pixels a forward step, as long as ``growth`` lasts; its centroid never moves."""
+
+    actions = ("F", "B")
+
+    def __init__(self, growth: list[int]) -> None:
+        self.size, self.growth = 3600, list(growth)
+
+    def observe(self) -> Observation:
+        return Observation({"RedWall": (self.size, 160, 70)})
+
+    def perform(self, action: str) -> None:
+        if action == "F" and self.growth:
+            self.size += self.growth.pop(0)
+
+
+def corridor_agent(growth: list[int]) -> tuple[Agent, list[object]]:
+    """An agent that knows the wall grows, and wrongly believes it also moves right (a rule no surprise can split:
+    it has no last success), given the goal of a wall twice as large."""
+    moves_right = Rule("2", RED, "F", Prediction("RedWall", "x>"))
+    model = WorldModel(actions=("F", "B"), rules=(grow("1", (FAR, NEARER)), moves_right))
+    agent = Agent(Corridor(growth), model=model, seed=0)
+    events: list[object] = []
+    agent.subscribe(events.append)
+    agent.set_goal(Observation({"RedWall": (7200, 160, 70)}))
+    return agent, events
+
+
+def test_a_surprise_whose_outcome_was_expected_leaves_the_plan_standing():
+    agent, events = corridor_agent([1200, 1200, 1200])
+    agent.run(5, until_goal=True)
+    found = [e for e in events if isinstance(e, PlanFound)]
+    assert len(found) == 1 and found[0].plan.actions == ("F", "F", "F")
+    assert all("2" in step.rules for step in found[0].plan.steps)
+    assert [e.rule_id for e in events if isinstance(e, Surprise)] == ["2", "2", "2"]
+    assert not any(isinstance(e, PlanAbandoned) for e in events)
+    assert [e.by_plan for e in events if isinstance(e, GoalReached)] == [True]
+
+
+def test_a_surprise_whose_outcome_was_not_expected_drops_the_plan():
+    agent, events = corridor_agent([1200, 0])
+    agent.run(2)
+    assert [e.reason for e in events if isinstance(e, PlanAbandoned)] == ["surprise"]
+    assert any(isinstance(e, Surprise) and e.rule_id == "1" for e in events)
+
+
+def test_a_goal_seen_without_a_plan_stays_the_goal_until_a_plan_reaches_it():
+    world = SymbolicWorld(pose=(2, 3, 0))
+    agent = Agent(world, seed=0, reach_by_plan=True)
+    agent.run(400)
+    events: list[object] = []
+    agent.subscribe(events.append)
+    agent.set_goal(world.scene_at(world.pose))
+    assert [type(e) for e in events] == [GoalSet, GoalSeen] and agent.goal is not None
+    first = agent.step()
+    assert not any(isinstance(e, (PlanFound, PlanNotFound)) for e in first), "no plan is sought while in view"
+    agent.run(600, until_goal=True)
+    reached = [e for e in events if isinstance(e, GoalReached)]
+    assert [e.by_plan for e in reached] == [True] and agent.goal is None
+    seen = [e.step for e in events if isinstance(e, GoalSeen)]
+    assert seen[0] == 400 and all(step < reached[0].step for step in seen)
+    assert agent.counters.goals_reached == 1
+
+
+def test_without_reach_by_plan_a_goal_in_view_is_reached_at_once():
+    world = SymbolicWorld(pose=(2, 3, 0))
+    agent = Agent(world, seed=0)
+    agent.run(40)
+    events: list[object] = []
+    agent.subscribe(events.append)
+    agent.set_goal(world.scene_at(world.pose))
+    assert [(type(e), getattr(e, "by_plan", None)) for e in events] == [(GoalSet, None), (GoalReached, False)]
+    assert agent.goal is None

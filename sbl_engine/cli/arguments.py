@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import argparse
 
-__all__ = ["count"]
+__all__ = ["UNTIL", "count"]
+
+UNTIL = ("plan", "seen")
+"""``--until``'s choices (``sbl learn``, ``sbl plan``): the goal is reached only by a plan, or when first seen."""
 
 
 def count(text: str) -> int:

@@ -10,7 +10,9 @@ The robot of the default ``box`` world starts at a random pose drawn from
 sensor, biased exploration). After :data:`GOAL_AFTER` actions it is given the
 goal scene ``red-blue`` at run time (section VII.A), plans with the rules it
 has learned, and goes there, learning on from every surprise; the run stops
-when the goal is seen or after ``--max-actions``. It is the same run as
+when a plan reaches the goal or after ``--max-actions`` (a sighting while
+exploring does not count: the goal stays, as with ``sbl learn --until plan``).
+It is the same run as
 ``sbl learn --preset A --goal-scene red-blue --goal-after 60 --seed N``.
 
 While it runs, the terminal shows one line an event worth reading (rules
@@ -172,6 +174,7 @@ def _learn(seed: int, max_actions: int, trace_path: Path) -> tuple[RunResult, li
                 goal=GOAL,
                 goal_after=GOAL_AFTER,
                 on_event=on_event,
+                reach_by_plan=True,
             )
         os.replace(partial, trace_path)
     finally:
@@ -233,6 +236,8 @@ def _summary(result: RunResult, files: object, seconds: float) -> None:
         goal = f"reached after {result.goal_at} actions, but not by a plan"
     else:
         goal = f"not reached within {result.actions} actions"
+    if result.seen_by_chance:
+        goal += f" (seen without a plan {result.seen_by_chance} time(s) before)"
     status = 0 if result.reached_by_plan else 1
     lines = [
         "",

@@ -11,9 +11,14 @@ The robot starts at a random pose drawn from ``--seed`` and learns with one of
 Table 1's presets (``A``-``H``). A goal, a condition clause (``--goal``) or
 one of the world's goal scenes (``--goal-scene``), is assigned after
 ``--goal-after`` actions; the run stops when it is reached or after
-``--max-actions``. Live progress is printed one line an event (rules created,
-split and refined, surprises, plans, the goal), in the spirit of the paper's
-Fig. 4, then a summary; ``--json`` prints instead, as the last line, one JSON
+``--max-actions``. With ``--until plan`` (the default) the goal is reached only
+by a plan: seen while exploring, or already in view when it is given, it stays
+the goal, the robot moves on, and the run goes on until a plan brings it back
+(``summary`` counts such sightings as ``seen_by_chance``); ``--until seen``
+stops at the first sighting, by plan or not, which is the paper's trial.
+Live progress is printed one line an event (rules created, split and
+refined, surprises, plans, the goal), in the spirit of the paper's Fig. 4,
+then a summary; ``--json`` prints instead, as the last line, one JSON
 object of the run's figures. ``--interactive`` is set E: each recommended
 action is shown on standard error and a person presses Enter to confirm it or
 types another action's label. ``--out`` saves the learned model (with the
@@ -44,7 +49,7 @@ from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
 
-from .arguments import count
+from .arguments import UNTIL, count
 
 if TYPE_CHECKING:
     from sbl_engine.learner.branching import Branching
@@ -101,6 +106,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         default="nearest",
         help="where the planner's forecasts take magnitudes from: the remembered instance most like "
         "the state (default) or each rule's last success (the paper's record)",
+    )
+    parser.add_argument(
+        "--until",
+        choices=UNTIL,
+        default="plan",
+        help="the goal is reached only by a plan (default; seen by chance it stays the goal) "
+        "or when it is first seen, by plan or not (the paper's trial)",
     )
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.add_argument(
@@ -202,6 +214,7 @@ def learn(args: argparse.Namespace) -> int:
             priority_learning=args.learn_priority,
             success_rates=args.success_rates,
             forgetting=forgetting,  # type: ignore[arg-type]
+            reach_by_plan=args.until == "plan",
         )
         checkpointer.save(result.model(), result.actions)
     summary = result.summary()
@@ -253,5 +266,7 @@ def _print_summary(summary: dict[str, object], out: str | None) -> None:
     if summary["goal_reached"]:
         how = f"by a plan of {summary['plan_length']} steps" if summary["reached_by_plan"] else "without a plan"
         print(f"goal reached after {summary['goal_at']} actions, {how}")
+    if summary["seen_by_chance"]:
+        print(f"goal seen without a plan {summary['seen_by_chance']} time(s) before, and pursued on")
     if out is not None:
         print(f"model saved to {out}")

@@ -12,7 +12,9 @@ not learn from. The agent goes on from the model's rules, and from its learner
 state when it carries one (counters, random stream); the robot has been moved,
 so the agent first looks again. It is given the goal scene at once, plans,
 follows the plan and, when a prediction fails, learns from the surprise and
-plans again, until the goal is seen or after ``--max-actions``.
+plans again, until a plan reaches the goal or after ``--max-actions``: seen
+without a plan, the goal stays (``--until plan``, the default); ``--until seen``
+stops at the first sighting, however it came about.
 
 Live lines as ``sbl demo`` prints them, then a summary; ``--json`` prints
 instead, as the last line of standard output, one JSON object with the keys
@@ -33,7 +35,7 @@ from pathlib import Path
 
 from sbl_rules import SblError
 
-from .arguments import count
+from .arguments import UNTIL, count
 
 __all__ = ["MAX_ACTIONS", "plan", "register"]
 
@@ -68,6 +70,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     )
     parser.add_argument(
         "--max-actions", type=count, default=MAX_ACTIONS, metavar="K", help=f"most actions (default: {MAX_ACTIONS})"
+    )
+    parser.add_argument(
+        "--until",
+        choices=UNTIL,
+        default="plan",
+        help="the goal is reached only by a plan (default; seen by chance it stays the goal) "
+        "or when it is first seen, by plan or not",
     )
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.add_argument("--out", metavar="MODEL", help="save the model learned on (.yaml, .json or .sbl)")
@@ -104,6 +113,7 @@ def plan(args: argparse.Namespace) -> int:
         goal=args.goal_scene,
         resume=model,
         on_event=None if args.json else ProgressPrinter(sys.stdout),
+        reach_by_plan=args.until == "plan",
     )
     if args.out is not None:
         save_model(result.agent.to_model(), Path(args.out))

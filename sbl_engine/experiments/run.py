@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from sbl_engine.learner import Agent, Event, GoalReached, Operator, PlanFound, Surprise
+from sbl_engine.learner import Agent, Event, GoalReached, GoalSeen, Operator, PlanFound, Surprise
 from sbl_engine.learner.acting import ActionContext
 from sbl_engine.learner.branching import Branching
 from sbl_engine.learner.forgetting import RELIABILITY_COST, Forgetting
@@ -198,7 +198,7 @@ class RunResult:
         predictions: rule validations.
         surprises: failed validations.
         rules: rules learned, abstract ones included.
-        goal_reached: whether the goal was reached.
+        goal_reached: whether the goal was reached (with ``reach_by_plan``, only by a plan).
         reached_by_plan: whether the action that reached it came from a plan.
         plan_length: the length of the plan that reached the goal, or ``None``.
         goal_at: how many actions had been performed when the goal was reached, or ``None``.
@@ -207,6 +207,8 @@ class RunResult:
         agent: the agent, with its model (``agent.to_model()``).
         environment: the robot's world as the run left it (see :meth:`model`).
         interrupted: whether the ``checkpoint`` hook stopped the run.
+        seen_by_chance: with ``reach_by_plan``, how often the goal came into view after an action no
+            plan chose, before it was reached (counted in this run only: a resumed run counts its own).
     """
 
     preset: str
@@ -225,6 +227,7 @@ class RunResult:
     agent: Agent = field(repr=False, compare=False)
     environment: EnvironmentState | None = field(default=None, repr=False, compare=False)
     interrupted: bool = False
+    seen_by_chance: int = 0
 
     def model(self) -> WorldModel:
         """The model to save: ``agent.to_model()`` with the robot's world in its learner state.
@@ -249,6 +252,7 @@ class RunResult:
             "goal_at": self.goal_at,
             "seconds": round(self.seconds, 3),
             "surprises_by_third": list(self.surprises_by_third),
+            "seen_by_chance": self.seen_by_chance,
         }
 
 
@@ -284,6 +288,7 @@ def run_learning(
     feature_abstraction: bool = False,
     success_rates: bool = False,
     forgetting: Forgetting | None = None,
+    reach_by_plan: bool = False,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -326,6 +331,11 @@ def run_learning(
             (issue 9; the planner's ``reliability_cost`` is :data:`~sbl_engine.learner.forgetting.RELIABILITY_COST`).
         forgetting: forget unreliable rules (issue 9, :class:`~sbl_engine.learner.Forgetting`).
             Neither is saved with the model: a continued run must be given the same switches.
+        reach_by_plan: the goal is reached only by a plan (``Agent(reach_by_plan=True)``): seen by
+            chance, it stays the goal, and the run goes on until a plan reaches it or the actions
+            are spent (``sbl learn``'s default, ``--until plan``). Off, the run ends when the goal is
+            first seen, by plan or not: the paper's trial, which ``sbl experiments`` discards and
+            reruns when no plan reached it. A continued run must be given the same.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -358,6 +368,8 @@ def run_learning(
         settings["priority_learning"] = priority_learning
     if feature_abstraction:
         settings["feature_abstraction"] = True
+    if reach_by_plan:
+        settings["reach_by_plan"] = True
     settings.update(reliability_settings(success_rates, forgetting, planner if planner is not None else ROBOT_PLANNER))
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)
@@ -433,7 +445,9 @@ def _live(
     surprised: list[int] = []
     plan_lengths: list[int] = []
     reached: list[GoalReached] = []
+    seen: list[GoalSeen] = []
     agent.subscribe(lambda event: reached.append(event) if isinstance(event, GoalReached) else None)
+    agent.subscribe(lambda event: seen.append(event) if isinstance(event, GoalSeen) else None)
     if on_event is not None:
         agent.subscribe(on_event)
     interrupted = False
@@ -453,7 +467,7 @@ def _live(
         ):
             interrupted = True
             break
-    return _result(agent, run, surprised, plan_lengths, reached, interrupted, start)
+    return _result(agent, run, surprised, plan_lengths, reached, len(seen), interrupted, start)
 
 
 def _result(
@@ -462,6 +476,7 @@ def _result(
     surprised: list[int],
     plan_lengths: list[int],
     reached: list[GoalReached],
+    seen: int,
     interrupted: bool,
     start: float,
 ) -> RunResult:
@@ -484,6 +499,7 @@ def _result(
         agent=agent,
         environment=run.environment(),
         interrupted=interrupted,
+        seen_by_chance=seen,
     )
 
 

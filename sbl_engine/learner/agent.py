@@ -8,9 +8,11 @@ Each :meth:`Agent.step` performs one action:
 2. select the prediction rules of that action that match now (line 14);
 3. perform it and observe (lines 16-17);
 4. learn from the instance (lines 18-31, :class:`~.cycle.Learner`);
-5. keep or drop the plan: it is dropped on a surprise, when the outcome is not
-   the step's expected observation (by the scene matcher, uncertain features
-   aside), and when it runs out; a new one is sought at the next step while the
+5. keep or drop the plan: it is dropped when the outcome is not the step's
+   expected observation (by the scene matcher, uncertain features aside) and
+   when it runs out; a surprise of a rule the step relied on does not drop it
+   while the outcome is the expected one (the next step's rules are checked
+   again before it is taken); a new plan is sought at the next step while the
    goal stands. A step that diverged is remembered with the observation it was
    taken from, and the planner avoids it until the goal changes: abstract rules
    are never validated, so nothing else would stop the same hope being planned
@@ -45,6 +47,7 @@ from .events import (
     ActionChosen,
     Event,
     GoalReached,
+    GoalSeen,
     GoalSet,
     PlanAbandoned,
     PlanFound,
@@ -119,6 +122,12 @@ class Agent:
             trials, repairing its complement (counts as ``success_rates`` does); ``None``
             (default) keeps every rule, as the paper does. Neither switch is saved: give the
             same ones to :meth:`resume`.
+        reach_by_plan: a goal is reached only at the end of an action its plan chose. Seen
+            after any other action (exploration, an operator's choice, a move by hand, or when it
+            is given), it stays the goal (:class:`~.events.GoalSeen`) and the agent explores until
+            it is out of view, then plans back to it: the paper's criterion of success, "a feasible
+            plan ... without any random actions" (section VII.A). Off (default), a goal seen is
+            reached however it was seen. Not saved: give it again to :meth:`resume`.
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -150,6 +159,7 @@ class Agent:
         feature_abstraction: bool = False,
         success_rates: bool = False,
         forgetting: Forgetting | None = None,
+        reach_by_plan: bool = False,
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
@@ -185,6 +195,7 @@ class Agent:
         if patience < 1 or detour < 0:
             raise ModelError("patience must be at least 1 and detour not negative")
         self._patience, self._detour = patience, detour
+        self._reach_by_plan = reach_by_plan
         self._setbacks = 0
         self._exploring = 0
         self._subscribers: list[Subscriber] = []
@@ -346,9 +357,17 @@ class Agent:
             self._publish(events, GoalSet(step, goal))
             self._check_goal(step, self._observation, False, events)
 
-    def _check_goal(self, step: int, observation: Observation, by_plan: bool, events: list[Event]) -> bool:
+    def _check_goal(
+        self, step: int, observation: Observation, by_plan: bool, events: list[Event], before: Observation | None = None
+    ) -> bool:
+        """Reach the goal if ``observation`` sees it; ``before``, the observation the action started from, when
+        there was an action (a goal still in view after an unplanned action is not seen anew)."""
         goal = self._goal
         if goal is None or not goal.reached(observation, self._matcher):
+            return False
+        if self._reach_by_plan and not by_plan:
+            if before is None or not goal.reached(before, self._matcher):
+                self._publish(events, GoalSeen(step, goal))
             return False
         self._counts["goals_reached"] += 1
         self._goal, self._plan, self._plan_failed, self._failed = None, [], None, []
@@ -372,7 +391,7 @@ class Agent:
         self._observation = after
         if plan_step is not None and self._learner.counting:
             self._count_transitions(plan_step, after)
-        if not self._check_goal(step, after, source == "plan", events) and plan_step is not None:
+        if not self._check_goal(step, after, source == "plan", events, before) and plan_step is not None:
             self._follow(step, plan_step, _relied_on_surprised(plan_step, outcome.events), before, after, events)
         forgotten = frozenset(
             rule_id for e in outcome.events if isinstance(e, RuleForgotten) for rule_id in (e.rule.id, *e.abstract)
@@ -433,10 +452,12 @@ class Agent:
                 return
             self._plan = []
             self._publish(events, PlanAbandoned(step, "conditions"))
+        assert self._goal is not None
+        if self._reach_by_plan and self._goal.reached(before, self._matcher):
+            return
         fingerprint = self._memory.fingerprint
         if self._plan_failed == (fingerprint, before):
             return
-        assert self._goal is not None
         result = search(
             self._memory,
             before,
@@ -470,9 +491,10 @@ class Agent:
         if self._plan and self._plan[0] is done:
             self._plan.pop(0)
         reason = None
-        if surprised:
+        expected = self._matcher(after, settled(done.expected, done.uncertain, after))
+        if not expected and surprised:
             reason = "surprise"
-        elif not self._matcher(after, settled(done.expected, done.uncertain, after)):
+        elif not expected:
             reason = "diverged"
             if not self._probabilistic(done):
                 self._failed = [*self._failed[-(FAILED_TRANSITIONS - 1) :], (before, done.rules)]
@@ -536,8 +558,8 @@ class Agent:
 
 
 def _relied_on_surprised(done: PlanStep, events: tuple[Event, ...]) -> bool:
-    """Whether a rule the plan step relied on was surprised; surprises of other rules leave the plan standing
-    (the outcome is still compared with the step's expected observation)."""
+    """Whether a rule the plan step relied on was surprised: a step whose outcome was not the expected one is
+    then dropped as ``surprise`` (the model has changed; the step is not avoided) rather than ``diverged``."""
     return any(isinstance(event, Surprise) and event.rule_id in done.rules for event in events)
 
 

@@ -174,8 +174,10 @@ class PlanNotFound:
 class PlanAbandoned:
     """The current plan was dropped; a new one is sought at the next step.
 
-    ``reason`` is ``surprise``, ``diverged`` (the outcome was not the expected
-    one), ``conditions`` (the next step's rules no longer match), ``operator``
+    ``reason`` is ``surprise`` (the outcome was not the expected one and a rule
+    the step relied on was surprised), ``diverged`` (the outcome was not the
+    expected one, though no rule the step relied on was surprised),
+    ``conditions`` (the next step's rules no longer match), ``operator``
     (the operator chose another action), ``goal`` (the goal changed),
     ``moved`` (the robot was moved from outside), ``forgotten`` (a rule a later
     step relies on was forgotten) or ``finished`` (the plan ran
@@ -192,6 +194,19 @@ class GoalSet:
 
     step: int
     goal: Goal | None
+
+
+@dataclass(frozen=True, slots=True)
+class GoalSeen:
+    """The goal came into view after an action that no plan chose; it stays the goal.
+
+    Only an agent that reaches goals by plan alone (``Agent(reach_by_plan=True)``)
+    publishes it; any other agent reaches the goal then (:class:`GoalReached`,
+    ``by_plan`` false).
+    """
+
+    step: int
+    goal: Goal
 
 
 @dataclass(frozen=True, slots=True)
@@ -219,6 +234,7 @@ Event = (
     | PlanNotFound
     | PlanAbandoned
     | GoalSet
+    | GoalSeen
     | GoalReached
 )
 """Any event of the learning loop."""

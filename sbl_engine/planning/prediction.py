@@ -415,6 +415,7 @@ def _check(atom: Prediction) -> _Check:
         return lambda before, after: is_present(name, after)
     if op is Op.ABSENT:
         return lambda before, after: not is_present(name, after)
+    assert op.relation is not None
     family, relation, value = op.family, _RELATIONS[op.relation], atom.value
     if value is None:
         return lambda before, after: relation(attribute(name, family, after), attribute(name, family, before))
@@ -445,6 +446,7 @@ def _effect(atom: Prediction, instance: Instance | None) -> _Effect:
 
         return appear
     family, relation = op.family, op.relation
+    assert relation is not None
     index, is_size = _INDEX[family], family == "size"
     if atom.value is None:
         step: Value | None = _step(relation, _delta(name, family, instance))

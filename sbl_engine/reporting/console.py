@@ -27,6 +27,7 @@ from ..learner.events import (
     ActionChosen,
     Event,
     GoalReached,
+    GoalSeen,
     GoalSet,
     NoChange,
     PlanAbandoned,
@@ -109,6 +110,8 @@ def format_event(event: Event, rules: Mapping[str, Rule] | None = None) -> str:
         return f"Plan abandoned: {event.reason}"
     if isinstance(event, GoalSet):
         return _goal(event)
+    if isinstance(event, GoalSeen):
+        return "Goal seen without a plan: it stays the goal until a plan reaches it"
     if isinstance(event, GoalReached):
         return "Goal reached by the plan" if event.by_plan else "Goal reached"
     raise TypeError(f"not a learner event: {type(event).__name__}")
