@@ -233,6 +233,14 @@ def test_the_table_counts_goals_by_plan_and_compares_with_the_control():
     assert line.startswith("| repaint | `box` | north wall painted") and "| 1 / 2 | 1 | 70 | 1 / 2 | 20 (12) |" in line
 
 
+def test_a_goal_seen_by_chance_before_its_plan_counts_both_ways():
+    goal = {"name": "red-blue", "assigned_at": 60, "reached_at": 80, "by_plan": True, "seen_by_chance": 2}
+    run = {"goal": goal, "next_goal": None, "change_at": None}
+    never = {**run, "goal": {**goal, "reached_at": None, "by_plan": False, "seen_by_chance": 0}}
+    row = summarise(SCENARIOS["baseline"], [run, never])
+    assert (row["goal_by_plan"], row["goal_by_chance"], row["goal_median_actions"]) == (1, 1, 80)
+
+
 @pytest.mark.parametrize("name", ["sbl_engine.experiments.changes", "sbl_engine.experiments.robustness"])
 def test_the_docstring_examples_run(name):
     import doctest

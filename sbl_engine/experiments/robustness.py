@@ -22,8 +22,9 @@ preset, and the goal schedule. :func:`run_scenario` runs one on one seed:
 The same scenario with ``unchanged=True`` is its control: the same run with
 the events left out, identical up to the change (same seed, same draws), so the
 surprises after the change can be compared with the surprises that the very
-same run would have had without it. Nothing is rerun: a goal reached without a
-plan is counted as such (``by_plan`` false), not replaced by another seed.
+same run would have had without it. Nothing is rerun: as with ``sbl learn``, a
+goal counts only when a plan reaches it (``Agent(reach_by_plan=True)``); seen by
+chance, it stays the goal and the sighting is counted (``seen_by_chance``).
 
 >>> SCENARIOS["repaint"].change()
 'north wall painted (120, 40, 190) after learning'
@@ -36,7 +37,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from sbl_engine.learner import Agent, Event, GoalReached, Surprise
+from sbl_engine.learner import Agent, Event, GoalReached, GoalSeen, Surprise
 from sbl_engine.planning.goals import GoalScene
 from sbl_engine.robot.goals import sees_goal
 from sbl_rules import ModelError, Observation, Rule
@@ -200,7 +201,13 @@ class _Life:
 
     def assign(self, name: str) -> dict[str, Any]:
         """Give the agent goal scene ``name``, perceived as the world looks now; its record, filled in when reached."""
-        self.pursued = {"name": name, "assigned_at": self.actions, "reached_at": None, "by_plan": False}
+        self.pursued = {
+            "name": name,
+            "assigned_at": self.actions,
+            "reached_at": None,
+            "by_plan": False,
+            "seen_by_chance": 0,
+        }
         record = self.pursued
         self.agent.set_goal(GoalScene(self.robot.goal_observation(name)))
         return record
@@ -209,9 +216,13 @@ class _Life:
         if self.pursued is not None and self.pursued["reached_at"] is None:
             self.pursued["reached_at"], self.pursued["by_plan"] = self.agent.counters.actions, event.by_plan
 
+    def on_seen(self, event: GoalSeen) -> None:
+        if self.pursued is not None and self.pursued["reached_at"] is None:
+            self.pursued["seen_by_chance"] += 1
+
 
 def _agent(robot: Robot, chosen: Preset, seed: int, settings: Mapping[str, Any]) -> Agent:
-    """The agent :func:`~.run.run_learning` would make for ``chosen`` on ``robot``."""
+    """The agent :func:`~.run.run_learning` would make for ``chosen`` on ``robot``, reaching goals by plan only."""
 
     def matcher(observation: Observation, scene: Observation) -> bool:
         return sees_goal(observation, scene, robot.world.goal_tolerance)
@@ -225,7 +236,7 @@ def _agent(robot: Robot, chosen: Preset, seed: int, settings: Mapping[str, Any])
         operator=scripted_operator(seed) if chosen.selection == "human" else None,
         significance=robot_significance(robot),
         matcher=matcher,
-        **{"planner": ROBOT_PLANNER, **settings},
+        **{"planner": ROBOT_PLANNER, "reach_by_plan": True, **settings},
     )
 
 
@@ -256,7 +267,7 @@ def run_scenario(
 
     Returns:
         ``scenario``, ``seed``, ``world``, ``preset``, ``changed``; ``goal`` and ``next_goal``
-        (``name``, ``assigned_at``, ``reached_at``, ``by_plan``; or ``None``); ``change_at`` (the
+        (``name``, ``assigned_at``, ``reached_at``, ``by_plan``, ``seen_by_chance``; or ``None``); ``change_at`` (the
         life's action count at the first change, or ``None``); ``recovery`` (actions from the
         change until a goal was next reached by plan, or ``None``); ``surprises_before`` and
         ``surprises_after`` (in the :data:`WINDOW` actions either side of the change);
@@ -273,6 +284,7 @@ def run_scenario(
     robot = environment_for(spec.world, _preset(spec), seed)
     life = _Life(robot, _agent(robot, _preset(spec), seed, agent or {}))
     life.agent.subscribe(lambda event: life.on_reached(event) if isinstance(event, GoalReached) else None)
+    life.agent.subscribe(lambda event: life.on_seen(event) if isinstance(event, GoalSeen) else None)
     if on_event is not None:
         life.agent.subscribe(on_event)
     goal = _learn(life, spec, unchanged)
@@ -379,8 +391,9 @@ def summarise(
 ) -> dict[str, Any]:
     """One row of the table: ``runs`` of ``plan`` over seeds, beside their ``controls`` (unchanged, same seeds).
 
-    Goals are counted *by plan* over all runs; medians are over the runs that reached the goal by
-    plan; surprise windows are means over the runs that had a change.
+    Goals are counted *by plan* over all runs, and *by chance* when the goal was seen without a plan
+    first (or reached without one, by an agent that does not insist on a plan); medians are over the
+    runs that reached the goal by plan; surprise windows are means over the runs that had a change.
     """
     goals = [r["goal"] for r in runs if r["goal"] is not None]
     nexts = [r["next_goal"] for r in runs if r["next_goal"] is not None]
@@ -395,7 +408,7 @@ def summarise(
         "change": plan.change(),
         "seeds": len(runs),
         "goal_by_plan": len(by_plan(goals)),
-        "goal_by_chance": sum(1 for g in goals if g["reached_at"] is not None and not g["by_plan"]),
+        "goal_by_chance": sum(1 for g in goals if g.get("seen_by_chance") or (g["reached_at"] and not g["by_plan"])),
         "goal_median_actions": _median(by_plan(goals)),
         "next_goal_by_plan": len(by_plan(nexts)) if nexts else None,
         "recovered": sum(1 for r in windows if r["recovery"] is not None) if windows else None,
@@ -426,7 +439,7 @@ def _cell(value: object, empty: str = "—") -> str:
 def markdown_table(rows: Sequence[Mapping[str, Any]]) -> str:
     """The rows of :func:`summarise` as a Markdown table."""
     header = (
-        "| Scenario | World | Change | Goal by plan | By chance | Median actions | Next goal by plan "
+        "| Scenario | World | Change | Goal by plan | Seen by chance | Median actions | Next goal by plan "
         f"| Median recovery (unchanged) | Surprises {WINDOW} before / after change (unchanged) "
         "| Rules on new features (unchanged) |"
     )
