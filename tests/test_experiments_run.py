@@ -1,9 +1,11 @@
 """One learning run on the simulated robot: counters, runtime goals, determinism."""
 
+import math
+
 import pytest
 
 from sbl_engine.experiments import PRESETS, robot_significance, run_learning, scripted_operator
-from sbl_engine.experiments.run import environment_for
+from sbl_engine.experiments.run import RANGE_NOISE_NOTICED, environment_for
 from sbl_engine.learner import ActionChosen, ActionContext, GoalSet, RuleCreated
 from sbl_rules import ModelError, Observation
 from sbl_rules.io.formats import dumps
@@ -91,6 +93,15 @@ def test_the_robots_significance_is_one_rounding_step_of_position():
     noticed = robot_significance(robot)
     assert noticed.position == robot.world.perceptor.position_quantum
     assert not noticed.noticeable("x", 150, 151, False) and noticed.noticeable("x", 150, 152, False)
+
+
+def test_a_range_difference_within_the_declared_range_noise_is_not_noticed():
+    exact = robot_significance(environment_for("box", PRESETS["A"], seed=0))
+    assert exact.sensor == 0 and exact.noticeable("size", 40, 41, True)
+    noisy = robot_significance(environment_for("box-noisy-sensors", PRESETS["A"], seed=0))
+    spread = noisy.sensor / RANGE_NOISE_NOTICED
+    assert math.isclose(spread, 2.5)
+    assert not noisy.noticeable("size", 40, 47, True) and noisy.noticeable("size", 40, 48, True)
 
 
 def test_vision_only_sets_learn_no_rule_about_the_range():

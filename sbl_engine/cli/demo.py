@@ -86,8 +86,9 @@ MAX_ACTIONS = 120
 DEFAULT_SEED = 0
 """The start pose's seed. Any seed may be given; the settings are not tuned to this one.
 
-Measured with these settings: of seeds 0-9, 4 reach the goal by plan (0, 5, 6, 7),
-3 come upon it without a plan (2, 3, 9) and 3 do not reach it in 120 actions (1, 4, 8).
+Measured with these settings (session 4, the runs of ``docs/experiments.md``'s end-to-end target cut at
+120 actions): of seeds 0-9, 6 reach the goal by plan within 120 actions (0, 2, 3, 5, 7, 9) and 4 later
+(1, 4, 6, 8: at 150-216 actions, beyond the demo's budget).
 """
 
 MAX_FRAMES = 200

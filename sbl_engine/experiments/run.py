@@ -19,6 +19,7 @@ would have ended had it never stopped (see ``docs/checkpoints.md``).
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
@@ -46,6 +47,7 @@ from .presets import Preset
 from .presets import preset as find_preset
 
 __all__ = [
+    "RANGE_NOISE_NOTICED",
     "ROBOT_PLANNER",
     "CheckpointHook",
     "RunResult",
@@ -138,13 +140,20 @@ def environment_for(world: str, chosen: Preset, seed: int) -> Robot:
     return robot if chosen.has_range else VisionOnly(robot)
 
 
+RANGE_NOISE_NOTICED = 2.0 * math.sqrt(2.0)
+"""A range difference is noticed beyond this many standard deviations of the range noise: twice the spread
+of the difference of two noisy readings of one distance (about 95 % of pure-noise differences are smaller)."""
+
+
 def robot_significance(robot: Robot) -> Significance:
-    """The smallest differences the learner notices on ``robot``: its perceptor's rounding.
+    """The smallest differences the learner notices on ``robot``: its perceptor's rounding, and a range
+    difference within the range noise the world declares (none in ``box``, whose range finder is exact).
 
     See ``docs/robot.md`` (*What the learner notices*).
     """
-    settings = robot.world.perceptor
-    return Significance(size=0.0, position=float(settings.position_quantum), sensor=0.0)
+    world = robot.world
+    counts = world.noise.range / world.range_sensor.resolution
+    return Significance(size=0.0, position=float(world.perceptor.position_quantum), sensor=RANGE_NOISE_NOTICED * counts)
 
 
 class ScriptedOperator:
