@@ -66,6 +66,7 @@ __all__ = [
     "MAX_FRAMES",
     "PRESET",
     "PROGRESS_EVERY",
+    "REACH_BY_PLAN",
     "demo",
     "record_replay",
     "register",
@@ -82,6 +83,9 @@ GOAL_AFTER = 60
 
 MAX_ACTIONS = 120
 """The most actions of a demo run: a seed that misses the goal still ends within a minute (25-55 s measured)."""
+
+REACH_BY_PLAN = True
+"""The goal counts only when a plan reaches it (``run_learning(reach_by_plan=True)``, ``sbl learn --until plan``)."""
 
 DEFAULT_SEED = 0
 """The start pose's seed. Any seed may be given; the settings are not tuned to this one.
@@ -175,7 +179,7 @@ def _learn(seed: int, max_actions: int, trace_path: Path) -> tuple[RunResult, li
                 goal=GOAL,
                 goal_after=GOAL_AFTER,
                 on_event=on_event,
-                reach_by_plan=True,
+                reach_by_plan=REACH_BY_PLAN,
             )
         os.replace(partial, trace_path)
     finally:
