@@ -53,11 +53,16 @@ def test_a_goal_is_assigned_after_goal_after_actions_and_ends_the_run_when_reach
     assert result.actions <= 50
 
 
-def test_a_goal_scene_is_matched_with_the_robots_tolerance():
+def test_a_goal_scene_is_perceived_when_it_is_assigned_with_the_labels_learned_by_then():
     robot = environment_for("box", PRESETS["A"], seed=0)
+    robot.observe()
     scene = robot.goal_observation("red-blue")
     result = run_learning("box", "A", seed=0, max_actions=3, goal="red-blue", goal_after=0)
-    assert result.agent.goal is None or result.agent.goal.scene == scene  # type: ignore[union-attr]
+    assert result.agent.goal is not None and result.agent.goal.scene == scene  # type: ignore[union-attr]
+    before = run_learning("box", "A", seed=0, max_actions=10, goal="red-blue", goal_after=20)
+    assert before.environment is not None and before.environment.goal_scenes == ()
+    after = run_learning("box", "A", seed=0, max_actions=21, goal="red-blue", goal_after=20)
+    assert after.environment is not None and [name for name, _ in after.environment.goal_scenes] == ["red-blue"]
 
 
 def test_bad_goals_and_counts_are_model_errors():

@@ -64,13 +64,14 @@ class SblRun:
         world: the world's name or file.
         preset_name: the preset (Table 1's letter).
         seed: seeds the start pose, the noise and the agent.
-        first_goal: the first goal's name (perceived before the agent's first look, as in ``run_learning``).
+        first_goal: the first goal's name (perceived when it is given, after the agent's first look, as in
+            ``run_learning``).
     """
 
     def __init__(self, world: str, preset_name: str, seed: int, first_goal: str) -> None:
         self.preset = preset(preset_name)
         self.robot = environment_for(world, self.preset, seed)
-        self.robot.goal_observation(first_goal)
+        self.first_goal = first_goal
         self.agent = sbl_agent(self.robot, self.preset, seed)
         self._plan: _Plan | None = None
         self._reached: list[GoalReached] = []

@@ -188,14 +188,20 @@ def _learn(seed: int, max_actions: int, trace_path: Path) -> tuple[RunResult, li
 
 
 def record_replay(
-    result: RunResult, actions: Sequence[str], path: Path, goal: str | None = GOAL, max_frames: int = MAX_FRAMES
+    result: RunResult,
+    actions: Sequence[str],
+    path: Path,
+    goal: str | None = GOAL,
+    max_frames: int = MAX_FRAMES,
+    goal_after: int = GOAL_AFTER,
 ) -> int:
     """Draw the run as an animated GIF at ``path`` by replaying ``actions``; returns the frames drawn.
 
     A second robot is built as :func:`~sbl_engine.experiments.run.run_learning`
-    built the first (same world, preset and seed, the goal scene ``goal`` of
-    the run perceived first) and performs the same actions, observing after each, so its
-    perceptor labels what it sees as the first one did. A frame is kept every
+    built the first (same world, preset and seed) and performs the same actions,
+    observing after each and perceiving the run's goal scene ``goal`` when the run
+    assigned it (after ``goal_after`` actions), so its perceptor labels what it
+    sees as the first one did. A frame is kept every
     second action (every ``ceil(len(actions) / (max_frames - 1))``-th when
     that is more), and always the first and the last.
 
@@ -210,13 +216,13 @@ def record_replay(
     chosen = preset(result.preset)
     robot = environment_for(result.world, chosen, result.seed)
     camera = robot.robot if isinstance(robot, VisionOnly) else robot
-    if goal is not None:
-        robot.goal_observation(goal)
     robot.observe()
     every = max(2, math.ceil(len(actions) / max(1, max_frames - 1)))
     recorder = PanelRecorder(every=1, max_frames=max_frames)
     recorder.capture(camera, f"seed {result.seed}: start")
     for index, action in enumerate(actions, start=1):
+        if goal is not None and index - 1 == goal_after:
+            robot.goal_observation(goal)
         robot.perform(action)
         robot.observe()
         if index % every == 0 or index == len(actions):

@@ -265,12 +265,13 @@ class RunResult:
         }
 
 
-def _goal(robot: Robot, goal: str | Clause | None) -> tuple[GoalScene | Clause | None, str | None]:
-    """The goal to give the agent, and the scene's name when it is one of the world's scenes."""
+def _goal(robot: Robot, goal: str | Clause | None) -> tuple[Clause | None, str | None]:
+    """The goal's condition clause, or the name of the world's goal scene it is (perceived only when the
+    goal is assigned: ``docs/algorithm.md``, *When a goal scene is perceived*)."""
     if goal is None or isinstance(goal, Clause):
         return goal, None
     if goal in robot.goal_names:
-        return GoalScene(robot.goal_observation(goal)), goal
+        return None, goal
     try:
         return parse_condition(goal, source="<goal>"), None
     except Exception as error:
@@ -389,7 +390,7 @@ def run_learning(
     else:
         agent = Agent(robot, seed=seed, priority=chosen.priority, model=resume, world=robot.world.name, **settings)  # type: ignore[arg-type]
     text = scene if scene is not None else (str(target) if target is not None else None)
-    run = _Run(chosen, seed, robot, operator, target, text, goal_after, max_actions)
+    run = _Run(chosen, seed, robot, operator, target, scene, text, goal_after, max_actions)
     run.assigned = saved is not None and text is not None and saved.goal == text
     first = agent.counters.actions if continue_run else 0
     if run.assigned and agent.goal is None:
@@ -419,11 +420,22 @@ class _Run:
     seed: int
     robot: Robot
     operator: Operator | None
-    goal: GoalScene | Clause | None
+    goal: Clause | None
+    scene: str | None
     goal_text: str | None
     goal_after: int
     max_actions: int
     assigned: bool = False
+
+    def wanted(self) -> bool:
+        """Whether the run has a goal to assign."""
+        return self.goal is not None or self.scene is not None
+
+    def assignment(self) -> GoalScene | Clause | None:
+        """The goal to give the agent now: a goal scene is perceived now, as the world looks now."""
+        if self.scene is not None:
+            return GoalScene(self.robot.goal_observation(self.scene))
+        return self.goal
 
     def environment(self) -> EnvironmentState:
         """The robot's world now, with the goal assigned and set E's scripted operator."""
@@ -461,8 +473,8 @@ def _live(
         agent.subscribe(on_event)
     interrupted = False
     for done in range(first, run.max_actions):
-        if run.goal is not None and not run.assigned and done >= run.goal_after:
-            agent.set_goal(run.goal)
+        if run.wanted() and not run.assigned and done >= run.goal_after:
+            agent.set_goal(run.assignment())
             run.assigned = True
             if reached:
                 break
