@@ -90,9 +90,10 @@ REACH_BY_PLAN = True
 DEFAULT_SEED = 0
 """The start pose's seed. Any seed may be given; the settings are not tuned to this one.
 
-Measured with these settings (session 4, the runs of ``docs/experiments.md``'s end-to-end target cut at
-120 actions): of seeds 0-9, 6 reach the goal by plan within 120 actions (0, 2, 3, 5, 7, 9) and 4 later
-(1, 4, 6, 8: at 150-216 actions, beyond the demo's budget).
+Measured with these settings (session 4, the runs of ``docs/experiments.md``'s end-to-end target, the
+goal scene perceived when given, cut at 120 actions): of seeds 0-9, 4 reach the goal by plan within 120
+actions (0 at 71 by a plan of 4, 5, 6, 9), 3 later (1, 4, 7: at 132-395 actions, beyond the demo's
+budget) and 3 not within 400 (2, 3, 8).
 """
 
 MAX_FRAMES = 200
