@@ -307,7 +307,8 @@ def run_learning(
         preset: a preset letter (Table 1) or a :class:`Preset`.
         seed: seeds the start pose, every noise stream and the agent.
         max_actions: the most actions performed.
-        goal: a condition clause (text or :class:`Clause`) or the name of one of the world's goal scenes.
+        goal: a condition clause (text or :class:`Clause`) or the name of one of the world's goal scenes
+            (perceived when the goal is assigned, with the labels the robot has given by then).
         goal_after: the goal is assigned after this many actions.
         resume: a model to go on from: its rules, and its learner state when it carries one
             (``WorldModel.learner``; the agent then resumes its counters, random stream and goal).
