@@ -212,7 +212,7 @@ def test_legs_start_where_the_robot_stands_and_round_trip_through_json():
 
 def test_the_sbl_driver_acts_as_run_learning_does():
     goal = schedule("A", 1).goal
-    run = SblRun("box", "A", 1, goal)
+    run = SblRun("box", "A", 1)
     leg = run.leg(goal, 8)
     reference = run_learning("box", "A", seed=1, max_actions=8, goal=goal)
     assert not reference.goal_reached and not leg.reached and leg.actions == 8

@@ -64,14 +64,13 @@ class SblRun:
         world: the world's name or file.
         preset_name: the preset (Table 1's letter).
         seed: seeds the start pose, the noise and the agent.
-        first_goal: the first goal's name (perceived when it is given, after the agent's first look, as in
-            ``run_learning``).
+
+    Each goal scene is perceived when its leg gives it, after the agent's first look, as in ``run_learning``.
     """
 
-    def __init__(self, world: str, preset_name: str, seed: int, first_goal: str) -> None:
+    def __init__(self, world: str, preset_name: str, seed: int) -> None:
         self.preset = preset(preset_name)
         self.robot = environment_for(world, self.preset, seed)
-        self.first_goal = first_goal
         self.agent = sbl_agent(self.robot, self.preset, seed)
         self._plan: _Plan | None = None
         self._reached: list[GoalReached] = []
@@ -131,5 +130,5 @@ class SblRun:
 
 def sbl_legs(world: str, preset_name: str, seed: int, goals: tuple[str, ...], budget: int) -> list[Leg]:
     """The legs of one SBL agent given ``goals`` in order, ``budget`` actions at most a leg."""
-    run = SblRun(world, preset_name, seed, goals[0])
+    run = SblRun(world, preset_name, seed)
     return [run.leg(goal, budget) for goal in goals]

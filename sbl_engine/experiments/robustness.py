@@ -408,7 +408,9 @@ def summarise(
         "change": plan.change(),
         "seeds": len(runs),
         "goal_by_plan": len(by_plan(goals)),
-        "goal_by_chance": sum(1 for g in goals if g.get("seen_by_chance") or (g["reached_at"] and not g["by_plan"])),
+        "goal_by_chance": sum(
+            1 for g in goals if g.get("seen_by_chance") or (g["reached_at"] is not None and not g["by_plan"])
+        ),
         "goal_median_actions": _median(by_plan(goals)),
         "next_goal_by_plan": len(by_plan(nexts)) if nexts else None,
         "recovered": sum(1 for r in windows if r["recovery"] is not None) if windows else None,
