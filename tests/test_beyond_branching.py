@@ -250,7 +250,7 @@ def test_refining_a_pair_with_a_probabilistic_rule_keeps_its_branches_and_proves
 @given(probabilistic_rules(), condition_clauses(max_leaves=2))
 def test_splitting_on_the_disjunction_of_the_branches_proves(rule, reason):
     as_disjunction = replace(rule, branches=(), complement=None)
-    first, second = split(as_disjunction, reason, None, "999")
+    first, second = split(as_disjunction, reason, None, f"{rule.id}0")
     assert split_identity(as_disjunction, first, second).holds
 
 
