@@ -9,6 +9,7 @@ from typing import Any
 import pytest
 
 from sbl_engine.cli.main import main
+from sbl_engine.experiments.journal import JOURNAL_NAME, Journal
 from sbl_engine.experiments.sweep import (
     GOAL_AFTER,
     GOAL_SCENES,
@@ -22,6 +23,7 @@ from sbl_engine.experiments.sweep import (
     trials_of,
 )
 from sbl_engine.experiments.table import COLUMNS, PAPER_TABLE_2, markdown, table, table_json, write_report
+from sbl_rules import ModelError
 
 
 def _without_seconds(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -175,3 +177,72 @@ def test_the_same_results_give_the_same_files(tmp_path: Path) -> None:
     for file in ("table.md", "table.json", "runs.json", "table.png"):
         assert (tmp_path / "one" / file).read_bytes() == (tmp_path / "two" / file).read_bytes()
     assert json.loads((tmp_path / "one" / "table.json").read_text()) == report
+
+
+class _StopAfter(_ByChanceUntil):
+    """A run function that is interrupted (Ctrl-C) on its ``calls``-th call."""
+
+    def __init__(self, calls: int) -> None:
+        super().__init__(0)
+        self.calls = calls
+
+    def __call__(self, **arguments: Any) -> dict:
+        if len(self.seeds) + 1 == self.calls:
+            raise KeyboardInterrupt
+        return super().__call__(**arguments)
+
+
+def test_an_interrupted_sweep_resumes_from_its_journal_and_gives_the_same_results(tmp_path: Path) -> None:
+    path = tmp_path / JOURNAL_NAME
+    whole = sweep(["C", "D"], seeds=3, run=_ByChanceUntil(0))
+    journal = Journal(path)
+    with pytest.raises(KeyboardInterrupt):
+        sweep(["C", "D"], seeds=3, run=_StopAfter(4), on_trial=journal.record)
+    resumed = Journal(path, resume=True)
+    assert [(t.preset, t.seed) for t in resumed.finished()] == [("C", 0), ("C", 1), ("C", 2)]
+    rest = _ByChanceUntil(0)
+    again = sweep(["C", "D"], seeds=3, run=rest, finished=resumed.finished(), on_trial=resumed.record)
+    assert rest.seeds == [0, 1, 2]
+    assert again == whole
+    assert len(Journal(path, resume=True).finished()) == 6
+    assert Journal(path).finished() == {}
+
+
+def test_a_journal_names_a_bad_line_and_runs_other_versions_again(tmp_path: Path) -> None:
+    path = tmp_path / JOURNAL_NAME
+    journal = Journal(path)
+    trial = Trial("B", 0, "box", "red-blue", 60, 100)
+    journal.record(trial, {"actions": 7})
+    line = json.loads(path.read_text())
+    line["version"] = "0.0.0-other"
+    path.write_text(path.read_text() + json.dumps(line) + "\n")
+    reread = Journal(path, resume=True)
+    assert reread.finished() == {trial: {"actions": 7}} and reread.other_versions == 1
+    path.write_text(path.read_text() + '{"trial": {"preset": "B"}}\n')
+    with pytest.raises(ModelError, match=rf"{JOURNAL_NAME}:3:1: not a trial"):
+        Journal(path, resume=True)
+
+
+def test_cli_resume_runs_what_the_journal_lacks_and_writes_the_same_table(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "results"
+    argv = ["experiments", "--sets", "H", "--seeds", "2", "--max-actions", "12", "--workers", "1", "--out", str(out)]
+    assert main(argv) == 0
+    table_md = (out / "table.md").read_bytes()
+    lines = (out / JOURNAL_NAME).read_text().splitlines()
+    assert len(lines) == 2
+    (out / JOURNAL_NAME).write_text(lines[0] + "\n")
+    (out / "table.md").unlink()
+    capsys.readouterr()
+    assert main([*argv, "--resume"]) == 0
+    error = capsys.readouterr().err
+    assert "1 trials finished before" in error and "H seed 0:" not in error and "H seed 1:" in error
+    assert (out / "table.md").read_bytes() == table_md
+    assert len((out / JOURNAL_NAME).read_text().splitlines()) == 2
+
+
+def test_cli_resume_without_a_folder_is_refused(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["experiments", "--sets", "H", "--seeds", "1", "--resume"]) == 2
+    error = capsys.readouterr().err
+    assert "--resume needs --out" in error and "Traceback" not in error

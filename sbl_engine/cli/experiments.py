@@ -3,6 +3,7 @@
 ::
 
     sbl experiments --seeds 20 --out results/
+    sbl experiments --seeds 20 --out results/ --resume
     sbl experiments --sets A,D --seeds 4 --max-actions 200 --workers 2
     sbl experiments --world box-inverted --seeds 10 --out results-inverted/
     sbl experiments --dask tcp://scheduler:8786 --seeds 20 --json
@@ -14,8 +15,12 @@ the goal without a plan rerun). The trials run in ``--workers`` processes (the
 machine's cores by default; 1 runs them here, one after the other), or on the
 Dask cluster at ``--dask`` (needs the ``cluster`` extra). Table 2, ours beside
 the paper's, is printed as Markdown (``--json``: as JSON); ``--out DIR`` also
-writes ``table.md``, ``table.json``, ``runs.json`` and ``table.png`` there.
-One line a finished trial goes to standard error. Bad arguments exit 2.
+writes ``table.md``, ``table.json``, ``runs.json`` and ``table.png`` there,
+and journals every trial as it finishes in ``trials.jsonl``
+(:mod:`sbl_engine.experiments.journal`); ``--resume`` runs only the trials the
+journal does not hold, so a sweep stopped at any moment goes on where it
+stopped and ends with the same table. One line a finished trial goes to
+standard error. Bad arguments exit 2.
 """
 
 from __future__ import annotations
@@ -69,6 +74,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--workers", type=_positive, default=None, metavar="K", help="processes (default: cores)")
     parser.add_argument("--dask", metavar="ADDRESS", help="run on the Dask scheduler at ADDRESS instead")
     parser.add_argument("--out", metavar="DIR", help="write table.md, table.json, runs.json and table.png here")
+    parser.add_argument(
+        "--resume", action="store_true", help="with --out: run only the trials DIR/trials.jsonl does not hold"
+    )
     parser.add_argument("--json", action="store_true", help="print the table as JSON instead of Markdown")
     parser.set_defaults(handler=experiments)
 
@@ -103,6 +111,17 @@ def _make_folder(path: str) -> None:
         raise ModelError(f"cannot make the folder {path}: {error.strerror or error}") from None
 
 
+def _journal(folder: str, resume: bool) -> Any:
+    from sbl_engine.experiments.journal import JOURNAL_NAME, Journal
+
+    journal = Journal(Path(folder) / JOURNAL_NAME, resume=resume)
+    if resume:
+        print(f"resuming {journal.path}: {len(journal.finished())} trials finished before", file=sys.stderr)
+        if journal.other_versions:
+            print(f"  {journal.other_versions} trials of another sbl version run again", file=sys.stderr)
+    return journal
+
+
 def experiments(args: argparse.Namespace) -> int:
     """Run the sweep and print (and write) its Table 2."""
     from sbl_engine.experiments.presets import PRESETS
@@ -110,11 +129,15 @@ def experiments(args: argparse.Namespace) -> int:
     from sbl_engine.experiments.table import markdown, table, table_json, write_report
     from sbl_engine.robot.worldfile import load_world
 
+    if args.resume and not args.out:
+        raise ModelError("--resume needs --out DIR: the journal of the sweep to resume is DIR/trials.jsonl")
     world = load_world(args.world).name
+    sets = args.sets or tuple(PRESETS)
+    options: dict[str, Any] = {"sets": sets, "seeds": args.seeds, "world": args.world, "max_actions": args.max_actions}
     if args.out:
         _make_folder(args.out)
-    sets = args.sets or tuple(PRESETS)
-    options = {"sets": sets, "seeds": args.seeds, "world": args.world, "max_actions": args.max_actions}
+        journal = _journal(args.out, args.resume)
+        options.update(finished=journal.finished(), on_trial=journal.record)
     if args.dask:
         client, executor = _dask_executor(args.dask)
         try:

@@ -23,7 +23,7 @@ back in the trials' order, so the same arguments give the same table.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass
 from functools import partial
@@ -173,6 +173,8 @@ def sweep(
     executor: Executor | None = None,
     run: RunFunction | None = None,
     on_result: Callable[[dict[str, Any]], None] | None = None,
+    finished: Mapping[Trial, dict[str, Any]] | None = None,
+    on_trial: Callable[[Trial, dict[str, Any]], None] | None = None,
 ) -> list[dict[str, Any]]:
     """Run every set of ``sets`` for seeds ``0 .. seeds-1``, and return the trials' results in order.
 
@@ -183,20 +185,26 @@ def sweep(
         max_actions: each run's budget.
         executor: where the trials run; ``None`` runs them one after the other here.
         run: the run function handed to :func:`run_trial` (it must pickle for a process executor).
-        on_result: called with each result, in order, as it arrives.
+        on_result: called with each result of a trial run now, in order, as it arrives.
+        finished: results of trials run before (a resumed sweep's :class:`~.journal.Journal`):
+            these trials are not run again and their results take their places.
+        on_trial: called with each trial run now and its result, as it arrives (to journal it).
 
     Raises:
         ValueError: an unknown set, or ``seeds``/``max_actions`` out of range.
     """
     trials = trials_of(sets, seeds, world, max_actions)
+    done = dict(finished or {})
+    pending = [trial for trial in trials if trial not in done]
     task = partial(run_trial, run=run) if run is not None else run_trial
-    results: Iterable[dict[str, Any]] = map(task, trials) if executor is None else executor.map(task, trials)
-    collected = []
-    for result in results:
-        collected.append(result)
+    results: Iterable[dict[str, Any]] = map(task, pending) if executor is None else executor.map(task, pending)
+    for trial, result in zip(pending, results, strict=True):
+        done[trial] = result
+        if on_trial is not None:
+            on_trial(trial, result)
         if on_result is not None:
             on_result(result)
-    return collected
+    return [done[trial] for trial in trials]
 
 
 def trials_of(sets: Sequence[str], seeds: int, world: str = "box", max_actions: int = 400) -> list[Trial]:
