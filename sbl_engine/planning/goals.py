@@ -82,9 +82,12 @@ class GoalScene:
 
     def estimate(self, observation: Observation) -> float:
         """A guess of the actions still needed: one per feature present in one and not the
-        other, plus each size's ratio in steps of 25 % and each centroid's offset in 80 pixels."""
+        other, plus each size's ratio in steps of 25 % and each centroid's offset in 80 pixels.
+
+        The terms are added in name order: a sum in set order would differ in its last bits from one
+        process to another (string hashing is salted), and so would the search's ties."""
         total = 0.0
-        for name in set(observation.features) | set(self.scene.features):
+        for name in sorted(observation.features.keys() | self.scene.features.keys()):
             seen, wanted = observation.feature(name), self.scene.feature(name)
             if seen is None or wanted is None:
                 total += 1.0
