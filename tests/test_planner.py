@@ -1,5 +1,10 @@
 """The planner (section VI.G): forecasts, goals, the search, and goals reached in the symbolic world."""
 
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 import pytest
 
 from sbl_engine.learner import Agent, GoalReached, GoalSeen, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Surprise
@@ -182,6 +187,18 @@ def test_an_uncertain_feature_matches_a_scene_at_a_price():
     assert settled(plan.steps[0].expected, plan.steps[0].uncertain, blue).features == blue.features
 
 
+def test_a_feature_the_rules_disagree_about_is_not_hoped_to_match_a_scene():
+    """Seen now, the red wall's size after ``F`` is doubted, not guessed: no scene is reached on that hope."""
+    rules = [Rule("2", RED, "F", Prediction("RedWall", "<="), before_past=NEARER, after_past=NEARER), grow()]
+    expected, uncertain = forecast_appearing(FAR, rules)
+    assert uncertain == {"RedWall"} and expected.feature("RedWall").size == 4800
+    bigger = Observation({**expected.features, "RedWall": (9000, 160, 70)}, expected.sensors)
+    once = PlannerSettings(max_length=1)
+    assert settled(expected, uncertain, bigger) == bigger
+    assert search(rules, FAR, GoalScene(bigger), ("F",), settings=once).plan is None
+    assert search(rules, FAR, GoalScene(expected), ("F",), settings=once).plan.actions == ("F",)
+
+
 def test_the_search_is_deterministic():
     rules = [grow(), Rule("2", RED, "B", Prediction("RedWall", "<"), before_past=NEARER, after_past=FAR)]
     goal = GoalCondition(Condition("RedWall", "<", 3000))
@@ -195,6 +212,29 @@ def test_the_default_matcher_compares_features_within_tolerances():
     assert not matcher(FAR, Observation({"RedWall": (3600, 160, 70)}))
     strict = ToleranceMatcher(sensor=0)
     assert not strict(Observation({}, {"Range": 10}), Observation({}, {"Range": 20}))
+
+
+def test_a_scene_estimate_has_the_same_bits_in_every_process():
+    """String hashing is salted per process: a sum in set order would tie-break searches differently."""
+    code = (
+        "from sbl_rules import Observation; from sbl_engine.planning import GoalScene;"
+        "names = [f'OBJ{i}' for i in range(12)];"
+        "seen = Observation({n: (1000 + 37 * i, 10 + 3 * i, 7 * i) for i, n in enumerate(names[:10])});"
+        "scene = Observation({n: (1234 + 91 * i, 13 * i, 11 + i) for i, n in enumerate(names[2:])});"
+        "print(repr(GoalScene(scene).estimate(seen)))"
+    )
+    environment = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
+    runs = {
+        subprocess.run(
+            [sys.executable, "-c", code],
+            capture_output=True,
+            text=True,
+            check=True,
+            env={**environment, "PYTHONHASHSEED": seed},
+        ).stdout
+        for seed in ("1", "2", "3", "4", "5", "6")
+    }
+    assert len(runs) == 1
 
 
 def test_goals_from_observations_and_clauses():

@@ -186,7 +186,9 @@ def settled(observation: Observation, uncertain: Iterable[str], reference: Obser
     return Observation.from_checked({**observation.features, **replaced}, observation.sensors)
 
 
-_Key = tuple[Observation, frozenset[str]]
+_Key = tuple[Observation, frozenset[str], frozenset[str]]
+"""A search node: the predicted observation, its uncertain names, and those of them whose
+attributes are guessed because the feature appeared along the path (a subset)."""
 
 Transition = tuple[Observation, tuple[str, ...]]
 """An observation and the ids of the rules of a plan step taken from it."""
@@ -200,7 +202,8 @@ def _successors(
     abstract: bool,
     avoid: Collection[Transition],
 ) -> list[tuple[PlanStep, _Key]]:
-    node, uncertain = key
+    node, uncertain, guessed = key
+    before = node.features.keys() | node.sensors.keys()
     view = index.view(node)
     steps: list[tuple[PlanStep, _Key]] = []
     for action in actions:
@@ -209,7 +212,9 @@ def _successors(
         seen: set[_Key] = {key}
         for rules, expected, doubtful in forecaster.outcomes(node, concrete, transitions, action):
             ids = tuple(rule.id for rule in rules)
-            reached = (expected, uncertain & (expected.features.keys() | expected.sensors.keys()) | doubtful)
+            after = expected.features.keys() | expected.sensors.keys()
+            appeared = (guessed & after) | (after - before)
+            reached = (expected, (uncertain & after) | doubtful | appeared, appeared)
             if reached in seen or (node, ids) in avoid:
                 continue
             seen.add(reached)
@@ -223,12 +228,12 @@ class _Target:
     def __init__(self, goal: Goal, matcher: SceneMatcher, cost: float) -> None:
         self.goal, self.matcher, self.cost = goal, matcher, cost
         self.scene = goal.scene if isinstance(goal, GoalScene) else None
-        self._judged: dict[_Key, tuple[bool, float]] = {}
+        self._judged: dict[tuple[Observation, frozenset[str]], tuple[bool, float]] = {}
 
     def judge(self, key: _Key) -> tuple[bool, float]:
         """Whether ``key`` reaches the goal, and its price (if it does) or its estimate (if not)."""
-        node, uncertain = key
-        counted = frozenset(uncertain & self.scene.features.keys()) if self.scene is not None else frozenset()
+        node, _, guessed = key
+        counted = frozenset(guessed & self.scene.features.keys()) if self.scene is not None else frozenset()
         judged = self._judged.get((node, counted))
         if judged is None:
             seen = settled(node, counted, self.scene) if self.scene is not None and counted else node
@@ -263,7 +268,7 @@ def search(
         return SearchResult(Plan(()), 0)
     nearest = NearestInstances(experience) if settings.magnitudes == "nearest" else None
     forecaster = Forecaster(_Instances(index), nearest if nearest else None)
-    root: _Key = (start, frozenset())
+    root: _Key = (start, frozenset(), frozenset())
     best: dict[_Key, int] = {root: 0}
     parent: dict[_Key, tuple[_Key, PlanStep]] = {}
     frontier: list[tuple[float, int, int, _Key, bool]] = [(0.0, 0, 0, root, False)]
