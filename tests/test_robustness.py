@@ -7,7 +7,15 @@ import numpy as np
 import pytest
 
 from sbl_engine.experiments.changes import AFTER_LEARNING, Carry, LightingChange, Repaint, apply_event
-from sbl_engine.experiments.robustness import SCENARIOS, WINDOW, Scenario, markdown_table, run_scenario, summarise
+from sbl_engine.experiments.robustness import (
+    LEARNING_ACTIONS,
+    SCENARIOS,
+    WINDOW,
+    Scenario,
+    markdown_table,
+    run_scenario,
+    summarise,
+)
 from sbl_engine.learner import Agent
 from sbl_engine.robot import Pose, RobotEnvironment, RobotError, Simulator, load_world
 from sbl_rules import ModelError
@@ -152,7 +160,7 @@ def test_bad_events_are_refused_with_a_robot_error(make):
 
 def test_scenarios_refuse_events_past_their_budget_and_unknown_names():
     with pytest.raises(ModelError, match="past the learning budget"):
-        Scenario("late", "box", "", (LightingChange(0.5, at=300),))
+        Scenario("late", "box", "", (LightingChange(0.5, at=LEARNING_ACTIONS + 1),))
     with pytest.raises(ModelError, match="unknown scenario"):
         run_scenario("nowhere", 0)
 

@@ -62,8 +62,9 @@ __all__ = [
 WINDOW = 30
 """Actions counted before and after a change when comparing surprises."""
 
-LEARNING_ACTIONS = 200
-"""The budget of the learning phase: the goal is assigned after 60, so 140 actions are left to reach it."""
+LEARNING_ACTIONS = 400
+"""The budget of the learning phase: the goal is assigned after 60, so 340 actions are left to reach it,
+as in issue 6's end-to-end target, whose command the ``baseline`` scenario is."""
 
 RECOVERY_ACTIONS = 150
 """The budget after learning, from the change to the next goal."""
