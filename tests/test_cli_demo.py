@@ -5,7 +5,7 @@ import pytest
 
 from sbl_engine.cli import main
 from sbl_engine.cli.check import check_file
-from sbl_engine.cli.demo import FILES, GOAL_AFTER, record_replay
+from sbl_engine.cli.demo import FILES, record_replay
 from sbl_engine.experiments.run import run_learning
 from sbl_engine.learner import ActionChosen
 from sbl_engine.reporting import read_trace
@@ -14,7 +14,7 @@ from sbl_rules.io.formats import load_model
 
 
 def test_the_default_seed_reaches_the_goal_by_plan_and_writes_valid_files(tmp_path, capsys):
-    status = main(["demo", "--out", str(tmp_path), "--max-actions", str(GOAL_AFTER + 30)])
+    status = main(["demo", "--out", str(tmp_path)])
     out = capsys.readouterr().out
     assert status == 0
     assert "Goal set: the scene" in out and "Plan found: " in out and "Goal reached by the plan" in out

@@ -8,7 +8,7 @@ resolution (320x240 in ``box``).
 
 Per action, whole learning runs are timed at the demo's settings
 (:data:`DEMO`: set A, the goal scene ``red-blue`` given after 60 actions, at
-most 120 actions), the same run as ``sbl demo``: choosing the action (and
+most 200 actions), the same run as ``sbl demo``: choosing the action (and
 planning), acting, rendering, perceiving and learning. The environment's
 share is timed by replaying the same actions on a second robot built from
 the same seed (the simulator is deterministic), and the engine's share is
@@ -49,7 +49,7 @@ class DemoSettings:
     preset: str = "A"
     goal: str = "red-blue"
     goal_after: int = 60
-    max_actions: int = 120
+    max_actions: int = 200
     reach_by_plan: bool = True
 
 

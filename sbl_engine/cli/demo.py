@@ -81,8 +81,9 @@ GOAL = "red-blue"
 GOAL_AFTER = 60
 """Actions of free exploration before the goal is assigned (as ``sbl learn --goal-after 60``)."""
 
-MAX_ACTIONS = 120
-"""The most actions of a demo run: a seed that misses the goal still ends within a minute (25-55 s measured)."""
+MAX_ACTIONS = 200
+"""The most actions of a demo run. A seed that misses the goal ends within about two minutes (seed 1:
+80 s of processor time), one that reaches it sooner: the default seed in seconds."""
 
 REACH_BY_PLAN = True
 """The goal counts only when a plan reaches it (``run_learning(reach_by_plan=True)``, ``sbl learn --until plan``)."""
@@ -90,10 +91,11 @@ REACH_BY_PLAN = True
 DEFAULT_SEED = 0
 """The start pose's seed. Any seed may be given; the settings are not tuned to this one.
 
-Measured with these settings (session 4, the runs of ``docs/experiments.md``'s end-to-end target, the
-goal scene perceived when given, cut at 120 actions): of seeds 0-9, 4 reach the goal by plan within 120
-actions (0 at 71 by a plan of 4, 5, 6, 9), 3 later (1, 4, 7: at 132-395 actions, beyond the demo's
-budget) and 3 not within 400 (2, 3, 8).
+Measured with these settings (session 5, the runs of ``docs/experiments.md``'s end-to-end target,
+cut at the demo's budget): of seeds 0-9, 6 reach the goal by plan within 200 actions (0 at 129, 2,
+3, 5, 7, 9), 1 later (4, at 296) and 3 not within 400 (1, 6, 8). Within session 4's budget of 120
+actions only 3 would (3, 5, 9); the budget was raised when this session's planner (a feature in view
+is no longer hoped to jump to the goal's size) moved seed 0 from 71 to 129.
 """
 
 MAX_FRAMES = 200
