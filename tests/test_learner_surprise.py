@@ -7,6 +7,7 @@ from sbl_engine.learner.surprise import (
     Significance,
     change,
     changed,
+    changes,
     extended_priority,
     feature_order,
     outcome,
@@ -55,6 +56,17 @@ def test_ties_between_features_go_to_the_first_in_name_order():
     before = Observation({"BlueWall": (100, 80, 70), "RedWall": (100, 240, 70)})
     after = Observation({"BlueWall": (200, 80, 70), "RedWall": (200, 240, 70)})
     assert change(before, after, DEFAULT_PRIORITY) == Prediction("BlueWall", ">")
+
+
+def test_among_features_one_operator_finds_changed_the_larger_change_comes_first():
+    """On a turn the floor's centroid shifts a little and a wall's a lot: the wall's shift is the change,
+    whatever the labels (``OBJ1`` would otherwise win by name)."""
+    before = Observation({"OBJ1": (40000, 160, 190), "OBJ2": (9000, 100, 70)}, {"Range": 60})
+    after = Observation({"OBJ1": (40400, 172, 190), "OBJ2": (9000, 160, 70)}, {"Range": 90})
+    assert change(before, after, DEFAULT_PRIORITY) == Prediction("OBJ2", "x>")
+    assert [p.feature for p in changes(before, after, (Op.X_GT, Op.GT))] == ["OBJ2", "OBJ1", "OBJ1", "Range"]
+    grows = Observation({"OBJ1": (44000, 172, 190), "OBJ2": (9000, 160, 70)}, {"Range": 90})
+    assert [p.feature for p in changes(before, grows, (Op.GT,))] == ["OBJ1", "Range"]
 
 
 def test_the_priority_decides_which_change_is_recorded():

@@ -82,8 +82,8 @@ GOAL_AFTER = 60
 """Actions of free exploration before the goal is assigned (as ``sbl learn --goal-after 60``)."""
 
 MAX_ACTIONS = 200
-"""The most actions of a demo run. A seed that misses the goal ends within about two minutes (seed 1:
-80 s of processor time), one that reaches it sooner: the default seed in seconds."""
+"""The most actions of a demo run. A seed that misses the goal runs them all, one to two minutes (80 s
+of processor time measured); the default seed reaches the goal in seconds."""
 
 REACH_BY_PLAN = True
 """The goal counts only when a plan reaches it (``run_learning(reach_by_plan=True)``, ``sbl learn --until plan``)."""
@@ -92,10 +92,9 @@ DEFAULT_SEED = 0
 """The start pose's seed. Any seed may be given; the settings are not tuned to this one.
 
 Measured with these settings (session 5, the runs of ``docs/experiments.md``'s end-to-end target,
-cut at the demo's budget): of seeds 0-9, 6 reach the goal by plan within 200 actions (0 at 129, 2,
-3, 5, 7, 9), 1 later (4, at 296) and 3 not within 400 (1, 6, 8). Within session 4's budget of 120
-actions only 3 would (3, 5, 9); the budget was raised when this session's planner (a feature in view
-is no longer hoped to jump to the goal's size) moved seed 0 from 71 to 129.
+cut at the demo's budget): of seeds 0-9, 8 reach the goal by plan within 200 actions (0 at 63, 1, 2, 3,
+5, 6, 7, 9), 1 later (8, at 204) and 1 not within 400 (4). Within session 4's budget of 120 actions 5
+would (0, 3, 5, 6, 9).
 """
 
 MAX_FRAMES = 200

@@ -35,6 +35,7 @@ Condition('WhiteFloor', '%', 0)
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from itertools import pairwise
@@ -162,12 +163,27 @@ def _noticeable(op: Op, name: str, first: Observation, second: Observation, sign
 def changes(
     before: Observation, after: Observation, priority: Sequence[Op], significance: Significance = EXACT
 ) -> Iterator[Prediction]:
-    """Every change from ``before`` to ``after`` as a prediction, most significant first (priority-major)."""
+    """Every change from ``before`` to ``after`` as a prediction, most significant first (priority-major).
+
+    Among the features one operator finds changed, the visual features come before the sensors and,
+    within each, the larger change first (:func:`_amount`; a size by its ratio, a centroid or a
+    reading by its difference), ties in name order: the most noticeable change, whatever the labels.
+    """
     names = feature_order(before, after)
     for op in priority:
-        for name in names:
-            if changed(op, name, before, after, significance):
-                yield Prediction(name, op)
+        found = [name for name in names if changed(op, name, before, after, significance)]
+        if not op.is_presence and len(found) > 1:
+            found.sort(key=lambda name: (_is_sensor(name, before, after), -_amount(op, name, before, after)))
+        for name in found:
+            yield Prediction(name, op)
+
+
+def _amount(op: Op, name: str, before: Observation, after: Observation) -> float:
+    """How much ``name``'s attribute of ``op`` changed: a size's log ratio, a centroid's or reading's difference."""
+    first, second = attribute(name, op.family, before), attribute(name, op.family, after)
+    if op.family == "size" and not _is_sensor(name, before, after):
+        return abs(math.log((second + 1) / (first + 1)))
+    return abs(second - first)
 
 
 def change(
