@@ -5,6 +5,7 @@ from hypothesis import strategies as st
 
 from sbl_engine.learner.surprise import (
     Significance,
+    _amount,
     change,
     changed,
     changes,
@@ -139,6 +140,22 @@ def test_the_outcome_prefers_a_change_then_a_state():
     )
     assert outcome("RedWall", RED_FULL, RED_FULL, DEFAULT_PRIORITY) == Prediction("RedWall", "=")
     assert outcome("RedWall", RED_FULL, RED_FULL, (Op.PRESENT, Op.ABSENT)) == Prediction("RedWall", "%")
+
+
+@settings(max_examples=150, deadline=None)
+@given(observations(), observations())
+def test_the_changes_are_every_change_operator_by_operator_the_largest_visual_first(before, after):
+    found = list(changes(before, after, DEFAULT_PRIORITY))
+    names = feature_order(before, after)
+    expected = [(op, name) for op in DEFAULT_PRIORITY for name in names if changed(op, name, before, after)]
+    assert sorted((p.op.symbol, p.feature) for p in found) == sorted((op.symbol, name) for op, name in expected)
+    assert [p.op for p in found] == [op for op, _ in expected]
+    for op in DEFAULT_PRIORITY:
+        if op.is_presence:
+            continue
+        visual = [p for p in found if p.op is op and before.feature(p.feature) is not None]
+        amounts = [_amount(op, p.feature, before, after) for p in visual]
+        assert amounts == sorted(amounts, reverse=True)
 
 
 @settings(max_examples=150, deadline=None)

@@ -13,13 +13,15 @@ An action no rule matches leads nowhere: its outcome is unknown. A plan costs on
 bound, so plans are short rather than shortest.
 
 A feature that appears in a forecast, or that the matching rules disagree
-about, has guessed attributes, so a node is a predicted observation with the
-names that are *uncertain*. A goal scene counts as reached when the
-observation, with its uncertain features given the scene's attributes,
-matches it: optimistic, because turning towards a wall tells where
-it is only once it is seen. Each uncertain feature counted on costs
-``uncertainty_cost``, so a plan that knows is preferred to one that hopes; the
-agent replans when it sees the outcome.
+about, has uncertain attributes, so a node is a predicted observation with the
+names that are *uncertain*, and among them the *guessed* ones: the features
+that appeared along the plan. A goal scene counts as reached when the
+observation, with its guessed features given the scene's attributes, matches
+it: optimistic, because turning towards a wall tells where it is only once it
+is seen. A feature in view that the rules disagree about is judged as
+forecast: its truth lies near what they say, not anywhere. Each guessed
+feature counted on costs ``uncertainty_cost``, so a plan that knows is
+preferred to one that hopes; the agent replans when it sees the outcome.
 
 With success rates on (issue 9), a step also pays ``reliability_cost`` times
 the doubt of the rules it relies on (``1 - reliability``), so that of two
@@ -94,7 +96,8 @@ class PlannerSettings:
         budget: the most nodes expanded before giving up.
         max_length: the longest plan considered.
         abstract: use abstract rules (section VI.G) as well as prediction rules.
-        uncertainty_cost: what a plan pays for each uncertain feature it counts on to match a goal scene.
+        uncertainty_cost: what a plan pays for each guessed feature (one that appeared) it counts on
+            to match a goal scene.
         magnitudes: where a forecast's magnitudes come from: ``"last"``, each rule's last
             successful instance (the paper's record; every attribute no prediction names
             stays as it was), or ``"nearest"``, the remembered instance of the action most
