@@ -109,9 +109,10 @@ def test_goals_the_scripted_operator_and_a_robot_without_range_resume_exactly(
 
 
 def test_a_checkpoint_before_the_goal_is_assigned_says_so_and_one_after_names_it():
-    taken, _ = checkpoints((5, 9), seed=5, max_actions=9, goal="(Range, <, 2)", goal_after=7, continue_run=True)
+    taken, _ = checkpoints((5, 8), seed=5, max_actions=9, goal="(Range, <, 2)", goal_after=7, continue_run=True)
+    assert set(taken) == {5, 8}, "the run ended before a checkpoint: pick other cuts"
     assert taken[5].learner.environment.goal is None
-    assert taken[9].learner.environment.goal == "(Range, <, 2)"
+    assert taken[8].learner.environment.goal == "(Range, <, 2)"
 
 
 def test_resuming_a_run_that_reached_its_goal_does_nothing_more(tmp_path):
