@@ -1,14 +1,12 @@
 """The clause AST: smart constructors, equality, hashing, deep input."""
 
 import copy
-import os
 import pickle
-import subprocess
-import sys
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from processes import outputs_under_hash_seeds
 
 from sbl_rules import (
     FALSE,
@@ -119,16 +117,7 @@ def test_hash_is_the_same_in_every_process():
         "from sbl_rules import And, Condition, Not;"
         "print(hash(And(Condition('RedWall', '%'), Not(Condition('WhiteFloor', '>', 3)))))"
     )
-    runs = {
-        subprocess.run(
-            [sys.executable, "-c", code],
-            capture_output=True,
-            text=True,
-            check=True,
-            env={**os.environ, "PYTHONHASHSEED": seed},
-        ).stdout
-        for seed in ("1", "2")
-    }
+    runs = outputs_under_hash_seeds(code, ("1", "2"))
     assert len(runs) == 1
 
 

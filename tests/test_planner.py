@@ -1,11 +1,7 @@
 """The planner (section VI.G): forecasts, goals, the search, and goals reached in the symbolic world."""
 
-import os
-import subprocess
-import sys
-from pathlib import Path
-
 import pytest
+from processes import outputs_under_hash_seeds
 
 from sbl_engine.learner import Agent, GoalReached, GoalSeen, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Surprise
 from sbl_engine.planning import (
@@ -223,17 +219,7 @@ def test_a_scene_estimate_has_the_same_bits_in_every_process():
         "scene = Observation({n: (1234 + 91 * i, 13 * i, 11 + i) for i, n in enumerate(names[2:])});"
         "print(repr(GoalScene(scene).estimate(seen)))"
     )
-    environment = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
-    runs = {
-        subprocess.run(
-            [sys.executable, "-c", code],
-            capture_output=True,
-            text=True,
-            check=True,
-            env={**environment, "PYTHONHASHSEED": seed},
-        ).stdout
-        for seed in ("1", "2", "3", "4", "5", "6")
-    }
+    runs = outputs_under_hash_seeds(code, ("1", "2", "3", "4", "5", "6"))
     assert len(runs) == 1
 
 
