@@ -9,7 +9,8 @@ from typing import Any
 import pytest
 
 from sbl_engine.cli.main import main
-from sbl_engine.experiments.journal import JOURNAL_NAME, Journal
+from sbl_engine.experiments import journal as journal_module
+from sbl_engine.experiments.journal import JOURNAL_NAME, Journal, code_version
 from sbl_engine.experiments.sweep import (
     GOAL_AFTER,
     GOAL_SCENES,
@@ -23,7 +24,7 @@ from sbl_engine.experiments.sweep import (
     trials_of,
 )
 from sbl_engine.experiments.table import COLUMNS, PAPER_TABLE_2, markdown, table, table_json, write_report
-from sbl_rules import ModelError
+from sbl_rules import ModelError, __version__
 
 
 def _without_seconds(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -199,10 +200,12 @@ def test_an_interrupted_sweep_resumes_from_its_journal_and_gives_the_same_result
     with pytest.raises(KeyboardInterrupt):
         sweep(["C", "D"], seeds=3, run=_StopAfter(4), on_trial=journal.record)
     resumed = Journal(path, resume=True)
-    assert [(t.preset, t.seed) for t in resumed.finished()] == [("C", 0), ("C", 1), ("C", 2)]
+    assert [(t.preset, t.seed) for t in resumed.finished()] == [("C", 0), ("D", 0), ("C", 1)]
+    first = sweep(["C", "D"], seeds=1, run=_StopAfter(1), finished=resumed.finished())
+    assert first == [result for result in whole if result["trial_seed"] == 0]
     rest = _ByChanceUntil(0)
     again = sweep(["C", "D"], seeds=3, run=rest, finished=resumed.finished(), on_trial=resumed.record)
-    assert rest.seeds == [0, 1, 2]
+    assert rest.seeds == [1, 2, 2]
     assert again == whole
     assert len(Journal(path, resume=True).finished()) == 6
     assert Journal(path).finished() == {}
@@ -223,6 +226,25 @@ def test_a_journal_names_a_bad_line_and_runs_other_versions_again(tmp_path: Path
         Journal(path, resume=True)
 
 
+def test_a_journal_keeps_the_trials_of_this_very_code_only(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    version, digest = code_version().split("+")
+    assert version == __version__ and len(digest) == 16 and int(digest, 16) >= 0
+    source = tmp_path / "learner.py"
+    source.write_text("THRESHOLD = 1\n")
+    monkeypatch.setattr(journal_module, "_sources", lambda: iter([("sbl_engine/learner.py", source)]))
+    code_version.cache_clear()
+    trial = Trial("B", 0, "box", "red-blue", 60, 100)
+    Journal(tmp_path / JOURNAL_NAME).record(trial, {"actions": 7})
+    assert Journal(tmp_path / JOURNAL_NAME, resume=True).finished() == {trial: {"actions": 7}}
+    source.write_text("THRESHOLD = 2\n")
+    code_version.cache_clear()
+    changed = Journal(tmp_path / JOURNAL_NAME, resume=True)
+    assert changed.finished() == {} and changed.other_versions == 1
+    monkeypatch.undo()
+    code_version.cache_clear()
+    assert code_version() == f"{version}+{digest}"
+
+
 def test_cli_resume_runs_what_the_journal_lacks_and_writes_the_same_table(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -239,6 +261,11 @@ def test_cli_resume_runs_what_the_journal_lacks_and_writes_the_same_table(
     error = capsys.readouterr().err
     assert "1 trials finished before" in error and "H seed 0:" not in error and "H seed 1:" in error
     assert (out / "table.md").read_bytes() == table_md
+    assert len((out / JOURNAL_NAME).read_text().splitlines()) == 2
+    first_seed = [("1" if word == "2" else word) for word in argv]
+    assert main([*first_seed, "--resume"]) == 0
+    error = capsys.readouterr().err
+    assert "2 trials finished before" in error and "H seed" not in error
     assert len((out / JOURNAL_NAME).read_text().splitlines()) == 2
 
 

@@ -19,7 +19,9 @@ writes ``table.md``, ``table.json``, ``runs.json`` and ``table.png`` there,
 and journals every trial as it finishes in ``trials.jsonl``
 (:mod:`sbl_engine.experiments.journal`); ``--resume`` runs only the trials the
 journal does not hold, so a sweep stopped at any moment goes on where it
-stopped and ends with the same table. One line a finished trial goes to
+stopped and ends with the same table. The trials run seed by seed, so a
+smaller ``--seeds`` with ``--resume`` makes the table of a stopped sweep's
+first seeds from its journal. One line a finished trial goes to
 standard error. Bad arguments exit 2.
 """
 
@@ -118,7 +120,10 @@ def _journal(folder: str, resume: bool) -> Any:
     if resume:
         print(f"resuming {journal.path}: {len(journal.finished())} trials finished before", file=sys.stderr)
         if journal.other_versions:
-            print(f"  {journal.other_versions} trials of another sbl version run again", file=sys.stderr)
+            print(
+                f"  {journal.other_versions} trials recorded by other code (sbl or worlds changed) run again",
+                file=sys.stderr,
+            )
     return journal
 
 

@@ -4,20 +4,22 @@ The paper's Table 2 over 20 seeds a set is hours of both cores; a sweep
 stopped by Ctrl-C, a reboot or the end of a working day must not lose the
 trials it finished. :class:`Journal` keeps one JSON line a finished trial in
 ``trials.jsonl`` of the sweep's ``--out`` folder: the trial it ran
-(a :class:`~.sweep.Trial`), the sbl version that ran it, and its result. Each
-:meth:`~Journal.record` rewrites the file atomically, so a kill at any moment
-leaves the journal before or after that trial, never a torn line.
+(a :class:`~.sweep.Trial`), the code that ran it (:func:`code_version`), and
+its result. Each :meth:`~Journal.record` rewrites the file atomically, so a kill
+at any moment leaves the journal before or after that trial, never a torn line.
 :meth:`~Journal.finished` gives back the results of the trials recorded by this
-version of sbl, which :func:`~.sweep.sweep` does not run again; trials recorded
-by another version (another learner) are left out, and a line that is not a
-record of this form makes loading fail with its line number.
+very code, which :func:`~.sweep.sweep` does not run again; trials recorded by
+other code (another learner, another world file) are left out, and a line that
+is not a record of this form makes loading fail with its line number.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -27,12 +29,38 @@ from sbl_rules.io import atomic_write
 
 from .sweep import Trial
 
-__all__ = ["JOURNAL_NAME", "Journal"]
+__all__ = ["JOURNAL_NAME", "Journal", "code_version"]
 
 JOURNAL_NAME = "trials.jsonl"
 """The journal's file name in a sweep's output folder."""
 
 _FIELDS = ("preset", "seed", "world", "goal", "goal_after", "max_actions")
+
+
+def _sources() -> Iterator[tuple[str, Path]]:
+    import sbl_engine
+    import sbl_rules
+    from sbl_engine.robot.worldfile import find_world, world_names
+
+    for package in (sbl_rules, sbl_engine):
+        root = Path(next(iter(package.__path__)))
+        for path in sorted(p for pattern in ("*.py", "*.lark") for p in root.rglob(pattern)):
+            yield f"{package.__name__}/{path.relative_to(root).as_posix()}", path
+    for name in world_names():
+        yield f"worlds/{name}.yaml", find_world(name)
+
+
+@cache
+def code_version() -> str:
+    """The sbl version and a digest of what decides a trial's result: the packages' sources, grammar and worlds.
+
+    The version string alone does not change while sbl is being developed, so a journal
+    written by yesterday's learner would be taken for today's; the digest tells them apart.
+    """
+    digest = hashlib.sha256()
+    for name, path in _sources():
+        digest.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
+    return f"{__version__}+{digest.hexdigest()[:16]}"
 
 
 def _trial_of(record: Mapping[str, Any]) -> Trial:
@@ -86,20 +114,20 @@ class Journal:
             except (ValueError, KeyError, TypeError) as error:
                 raise ModelError(f"{self.path}:{number}:1: not a trial of a sweep's journal ({error})") from None
             self._lines.append(line)
-            if version == __version__:
+            if version == code_version():
                 self._finished[trial] = result
             else:
                 self.other_versions += 1
 
     def finished(self) -> dict[Trial, dict[str, Any]]:
-        """The results of the trials this version of sbl recorded, by trial."""
+        """The results of the trials this very code (:func:`code_version`) recorded, by trial."""
         return dict(self._finished)
 
     def record(self, trial: Trial, result: Mapping[str, Any]) -> None:
         """Add ``trial``'s ``result`` and rewrite the journal atomically."""
         record = {
             "trial": {name: getattr(trial, name) for name in _FIELDS},
-            "version": __version__,
+            "version": code_version(),
             "result": dict(result),
         }
         self._lines.append(json.dumps(record, sort_keys=True))

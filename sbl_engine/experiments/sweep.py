@@ -178,6 +178,11 @@ def sweep(
 ) -> list[dict[str, Any]]:
     """Run every set of ``sets`` for seeds ``0 .. seeds-1``, and return the trials' results in order.
 
+    The trials run seed by seed, every set of a seed before the next seed, so that a sweep
+    stopped part way holds whole seeds: ``sbl experiments --seeds k --resume`` then makes
+    the table of its first ``k`` seeds from the journal alone. The results come back set by
+    set, whatever order the trials ran in.
+
     Args:
         sets: the sets' letters.
         seeds: how many seeds a set.
@@ -195,7 +200,7 @@ def sweep(
     """
     trials = trials_of(sets, seeds, world, max_actions)
     done = dict(finished or {})
-    pending = [trial for trial in trials if trial not in done]
+    pending = sorted((trial for trial in trials if trial not in done), key=lambda trial: trial.seed)
     task = partial(run_trial, run=run) if run is not None else run_trial
     results: Iterable[dict[str, Any]] = map(task, pending) if executor is None else executor.map(task, pending)
     for trial, result in zip(pending, results, strict=True):
