@@ -66,8 +66,10 @@ LEARNING_ACTIONS = 400
 """The budget of the learning phase: the goal is assigned after 60, so 340 actions are left to reach it,
 as in issue 6's end-to-end target, whose command the ``baseline`` scenario is."""
 
-RECOVERY_ACTIONS = 150
-"""The budget after learning, from the change to the next goal."""
+RECOVERY_ACTIONS = 340
+"""The budget after learning, from the change to the next goal: the 340 actions the learning phase has
+after its goal is assigned, so that the second goal gets what the first got. With 150 the unchanged
+controls reached their next goal in only 2 of 5 seeds, which could not show whether a change hurts."""
 
 Robot = Any
 """A :class:`~sbl_engine.robot.RobotEnvironment` or a :class:`~.run.VisionOnly` over one."""
