@@ -226,6 +226,13 @@ def test_a_journal_names_a_bad_line_and_runs_other_versions_again(tmp_path: Path
         Journal(path, resume=True)
 
 
+def test_the_code_version_digests_the_sources_and_worlds_not_the_data_folders() -> None:
+    names = [name for name, _ in journal_module._sources()]
+    assert "sbl_engine/learner/surprise.py" in names and "sbl_rules/notation/grammar.lark" in names
+    assert "worlds/box.yaml" in names and len(names) == len(set(names))
+    assert not [name for name in names if name.startswith(("sbl_rules/schemas/", "sbl_engine/worlds/"))]
+
+
 def test_a_journal_keeps_the_trials_of_this_very_code_only(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     version, digest = code_version().split("+")
     assert version == __version__ and len(digest) == 16 and int(digest, 16) >= 0

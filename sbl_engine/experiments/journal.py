@@ -37,6 +37,12 @@ JOURNAL_NAME = "trials.jsonl"
 _FIELDS = ("preset", "seed", "world", "goal", "goal_after", "max_actions")
 
 
+_DATA_PACKAGES = {"sbl_rules": "schemas", "sbl_engine": "worlds"}
+"""The packages' data folders: the top-level ``schemas/`` and ``worlds/`` in a source tree, inside the
+packages when installed. Their files are left out of the walk (the worlds are hashed by name), so that a
+source tree and an installed sbl of the same commit have the same :func:`code_version`."""
+
+
 def _sources() -> Iterator[tuple[str, Path]]:
     import sbl_engine
     import sbl_rules
@@ -45,7 +51,9 @@ def _sources() -> Iterator[tuple[str, Path]]:
     for package in (sbl_rules, sbl_engine):
         root = Path(next(iter(package.__path__)))
         for path in sorted(p for pattern in ("*.py", "*.lark") for p in root.rglob(pattern)):
-            yield f"{package.__name__}/{path.relative_to(root).as_posix()}", path
+            relative = path.relative_to(root)
+            if relative.parts[0] != _DATA_PACKAGES[package.__name__]:
+                yield f"{package.__name__}/{relative.as_posix()}", path
     for name in world_names():
         yield f"worlds/{name}.yaml", find_world(name)
 
