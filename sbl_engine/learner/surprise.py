@@ -17,7 +17,9 @@ terminates as soon as one difference is encountered". Three questions use it:
 The visiting order is *priority-major*: for each operator in priority order,
 for each feature in :func:`feature_order` (visual features in name order, then
 scalar sensors in name order). The first operator that finds a difference
-wins; among features it is the first in that order. Splitting and refinement
+wins. Among the features it finds changed, a reason or an outcome takes the
+first in that order; a change (:func:`changes`) takes the largest, visual
+features before sensors, ties in that order. Splitting and refinement
 use the priority followed by the complements of its operators that it lacks
 (:func:`extended_priority`; Table 1: "during rule splitting and refinement the
 remaining complementary operators are used"). ``docs/algorithm.md`` gives the
