@@ -183,6 +183,22 @@ def test_an_uncertain_feature_matches_a_scene_at_a_price():
     assert settled(plan.steps[0].expected, plan.steps[0].uncertain, blue).features == blue.features
 
 
+def test_a_feature_in_view_that_vanishes_and_comes_back_is_not_guessed():
+    """Turning away and back does not make the red wall in view now match any size the scene asks.
+
+    Counted as guessed, it did: the #6 target's seed 4 planned turns in place at the far wall,
+    hoping the floor in view would come back at the goal's size, and never went near the goal."""
+    away = Rule("2", RED, "L", Prediction("RedWall", "~"), before_past=FAR, after_past=Observation({}, {"Range": 30}))
+    back = Rule("3", Condition("RedWall", "~"), "R", Prediction("RedWall", "%"), before_past=FAR, after_past=FAR)
+    turns = ("L", "R")
+    closer = Observation({**FAR.features, "RedWall": (9000, 160, 70)}, FAR.sensors)
+    assert search([away, back], FAR, GoalScene(closer), turns).plan is None
+    assert find_plan([away, back, grow()], FAR, GoalScene(NEAR), ("F", *turns)).actions == ("F", "F")
+    elsewhere = Observation({"WhiteFloor": FAR.features["WhiteFloor"]}, FAR.sensors)
+    plan = find_plan([away, back], elsewhere, GoalScene(closer), turns)
+    assert plan.actions == ("R",) and plan.steps[0].uncertain == ("RedWall",)
+
+
 def test_a_feature_the_rules_disagree_about_is_not_hoped_to_match_a_scene():
     """Seen now, the red wall's size after ``F`` is doubted, not guessed: no scene is reached on that hope."""
     rules = [Rule("2", RED, "F", Prediction("RedWall", "<="), before_past=NEARER, after_past=NEARER), grow()]

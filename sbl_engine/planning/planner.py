@@ -15,7 +15,9 @@ bound, so plans are short rather than shortest.
 A feature that appears in a forecast, or that the matching rules disagree
 about, has uncertain attributes, so a node is a predicted observation with the
 names that are *uncertain*, and among them the *guessed* ones: the features
-that appeared along the plan. A goal scene counts as reached when the
+that appeared along the plan and were not in view when it started. A feature in
+view at the start that a forecast makes vanish and come back is judged as
+forecast, not guessed: the robot saw where it was. A goal scene counts as reached when the
 observation, with its guessed features given the scene's attributes, matches
 it: optimistic, because turning towards a wall tells where it is only once it
 is seen. A feature in view that the rules disagree about is judged as
@@ -204,7 +206,9 @@ def _successors(
     forecaster: Forecaster,
     abstract: bool,
     avoid: Collection[Transition],
+    seen: frozenset[str],
 ) -> list[tuple[PlanStep, _Key]]:
+    """The steps from ``key``; ``seen`` names the features in view at the start, never guessed."""
     node, uncertain, guessed = key
     before = node.features.keys() | node.sensors.keys()
     view = index.view(node)
@@ -212,15 +216,15 @@ def _successors(
     for action in actions:
         concrete = index.select(action, view)
         transitions = index.select(action, view, abstract=True) if abstract else []
-        seen: set[_Key] = {key}
+        found: set[_Key] = {key}
         for rules, expected, doubtful in forecaster.outcomes(node, concrete, transitions, action):
             ids = tuple(rule.id for rule in rules)
             after = expected.features.keys() | expected.sensors.keys()
-            appeared = (guessed & after) | (after - before)
+            appeared = (guessed & after) | (after - before - seen)
             reached = (expected, (uncertain & after) | doubtful | appeared, appeared)
-            if reached in seen or (node, ids) in avoid:
+            if reached in found or (node, ids) in avoid:
                 continue
-            seen.add(reached)
+            found.add(reached)
             steps.append((PlanStep(action, ids, expected, tuple(sorted(reached[1]))), reached))
     return steps
 
@@ -278,6 +282,7 @@ def search(
     counter = 1
     expanded = 0
     doubt: dict[_Key, float] = {root: 0.0}
+    in_view = frozenset(start.features)
     while frontier and expanded < settings.budget:
         _, cost, _, key, is_goal = heapq.heappop(frontier)
         if cost > best[key]:
@@ -287,7 +292,7 @@ def search(
         if cost >= settings.max_length:
             continue
         expanded += 1
-        for step, reached in _successors(index, key, actions, forecaster, settings.abstract, avoid):
+        for step, reached in _successors(index, key, actions, forecaster, settings.abstract, avoid, in_view):
             known = best.get(reached, settings.max_length + 1)
             extra = doubt[key] + settings.reliability_cost * _doubt(index, step) if settings.reliability_cost else 0.0
             if known < cost + 1 or (known == cost + 1 and (not settings.reliability_cost or doubt[reached] <= extra)):
