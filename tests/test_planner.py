@@ -252,6 +252,32 @@ def test_goals_from_observations_and_clauses():
     assert GoalScene(FAR).estimate(FAR) == 0 < GoalScene(FAR).estimate(NEAR) < GoalScene(FAR).estimate(FULL)
 
 
+def test_a_wall_farther_from_its_size_in_the_scene_is_estimated_farther_without_bound():
+    scene = GoalScene(Observation({"RedWall": (30000, 160, 70)}))
+    sizes = [30000, 15000, 6000, 3000, 1000, 300]
+    estimates = [scene.estimate(Observation({"RedWall": (size, 160, 70)})) for size in sizes]
+    assert estimates == sorted(estimates) and len(set(estimates)) == len(estimates)
+    assert estimates[-1] > 2 * estimates[2]
+
+
+def _wall(size, x=160):
+    return Observation({"RedWall": (size, x, 70)})
+
+
+def test_a_long_approach_is_found_within_a_small_budget():
+    """Every step towards a far wall must look like progress, or the turns around it use up the budget.
+
+    With each size term capped at four steps (until session 8), the wall stayed "four steps away" for
+    its first four approaches, and the search expanded 42 nodes before it found the ten-step plan."""
+    approach = [
+        Rule("1", RED, "F", Prediction("RedWall", ">"), before_past=_wall(1000), after_past=_wall(2000)),
+        Rule("2", RED, "L", Prediction("RedWall", "x>"), before_past=_wall(1000), after_past=_wall(1000, 180)),
+        Rule("3", RED, "R", Prediction("RedWall", "x<"), before_past=_wall(1000), after_past=_wall(1000, 140)),
+    ]
+    found = search(approach, _wall(1000), GoalScene(_wall(12000)), ("L", "R", "F"), settings=PlannerSettings(budget=30))
+    assert found.plan is not None and found.plan.actions == ("F",) * 10
+
+
 GOALS = [(2, 2, 2), (0, 4, 4), (1, 0, 0), (1, 3, 4), (3, 1, 6)]
 STARTS = [(2, 3, 0), (0, 0, 2), (4, 5, 4)]
 

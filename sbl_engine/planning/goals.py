@@ -82,17 +82,21 @@ class GoalScene:
 
     def estimate(self, observation: Observation) -> float:
         """A guess of the actions still needed: one per feature present in one and not the
-        other, plus each size's ratio in steps of 25 % and each centroid's offset in 80 pixels.
+        other, plus each size's ratio in steps of 25 % and each centroid's offset in 80 pixels
+        (at most 2: two turns bring a feature from any place in the image to any other).
 
-        The terms are added in name order: a sum in set order would differ in its last bits from one
-        process to another (string hashing is salted), and so would the search's ties."""
+        A size's term has no bound: a wall ten times too small is farther from the scene than a wall
+        five times too small, and an approach across the box must look like progress at every step,
+        or the search spends its budget on the turns around a far wall (``docs/algorithm.md``,
+        *Search*). The terms are added in name order: a sum in set order would differ in its last
+        bits from one process to another (string hashing is salted), and so would the search's ties."""
         total = 0.0
         for name in sorted(observation.features.keys() | self.scene.features.keys()):
             seen, wanted = observation.feature(name), self.scene.feature(name)
             if seen is None or wanted is None:
                 total += 1.0
                 continue
-            total += min(4.0, abs(math.log((seen.size + 1) / (wanted.size + 1))) / _SIZE_STEP)
+            total += abs(math.log((seen.size + 1) / (wanted.size + 1))) / _SIZE_STEP
             total += min(2.0, (abs(seen.x - wanted.x) + abs(seen.y - wanted.y)) / _POSITION_STEP)
         return total
 
