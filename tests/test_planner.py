@@ -267,8 +267,8 @@ def _wall(size, x=160):
 def test_a_long_approach_is_found_within_a_small_budget():
     """Every step towards a far wall must look like progress, or the turns around it use up the budget.
 
-    With each size term capped at four steps (until session 8), the wall stayed "four steps away" for
-    its first four approaches, and the search expanded 42 nodes before it found the ten-step plan."""
+    With each size term capped at four steps (until session 8), the wall stayed "four steps away" until
+    it was within 2.4 times its size in the scene, and the search expanded 42 nodes to find the plan."""
     approach = [
         Rule("1", RED, "F", Prediction("RedWall", ">"), before_past=_wall(1000), after_past=_wall(2000)),
         Rule("2", RED, "L", Prediction("RedWall", "x>"), before_past=_wall(1000), after_past=_wall(1000, 180)),
