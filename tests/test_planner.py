@@ -252,16 +252,15 @@ def test_goals_from_observations_and_clauses():
     assert GoalScene(FAR).estimate(FAR) == 0 < GoalScene(FAR).estimate(NEAR) < GoalScene(FAR).estimate(FULL)
 
 
-def test_a_wall_farther_from_its_size_in_the_scene_is_estimated_farther_without_bound():
-    scene = GoalScene(Observation({"RedWall": (30000, 160, 70)}))
-    sizes = [30000, 15000, 6000, 3000, 1000, 300]
-    estimates = [scene.estimate(Observation({"RedWall": (size, 160, 70)})) for size in sizes]
-    assert estimates == sorted(estimates) and len(set(estimates)) == len(estimates)
-    assert estimates[-1] > 2 * estimates[2]
-
-
 def _wall(size, x=160):
     return Observation({"RedWall": (size, x, 70)})
+
+
+def test_a_wall_farther_from_its_size_in_the_scene_is_estimated_farther_without_bound():
+    scene = GoalScene(_wall(30000))
+    estimates = [scene.estimate(_wall(size)) for size in (30000, 15000, 6000, 3000, 1000, 300)]
+    assert estimates == sorted(estimates) and len(set(estimates)) == len(estimates)
+    assert estimates[-1] > 2 * estimates[2]
 
 
 def test_a_long_approach_is_found_within_a_small_budget():
