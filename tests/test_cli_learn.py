@@ -95,6 +95,7 @@ def test_interactive_enter_confirms_the_recommended_action(monkeypatch, capsys):
         (["--preset", "Z"], "invalid choice"),
         (["--max-actions", "-3"], "expected a whole number"),
         (["--seed", "x"], "expected a whole number"),
+        (["--combinations", "0"], "expected a whole number 1 or more"),
         (["--goal", "(OBJ1, %, 0)", "--goal-scene", "red-blue"], "not allowed with argument"),
     ],
 )
@@ -121,3 +122,10 @@ def test_bad_requests_exit_2_with_one_message(argv, message, capsys, tmp_path, m
     assert main(["learn", "--max-actions", "2", *argv]) == 2
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err
+
+
+def test_combinations_defaults_to_the_robots_planner():
+    from sbl_engine.cli.learn import ROBOT_COMBINATIONS
+    from sbl_engine.experiments.run import ROBOT_PLANNER
+
+    assert ROBOT_COMBINATIONS == ROBOT_PLANNER.combinations == 1

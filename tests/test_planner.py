@@ -106,6 +106,18 @@ def test_the_way_that_held_last_time_comes_first():
     assert alternatives(either, instance)[0] == [Prediction("GreenWall", "%")]
 
 
+def test_one_combination_forecasts_an_action_as_its_rules_last_came_true():
+    turn = Rule(
+        "1", RED, "T", Or(Prediction("BlueWall", "%"), Not(Prediction("RedWall", "~"))), before_past=FAR, after_past=FAR
+    )
+    blue = GoalCondition(Condition("BlueWall", "%"))
+    hoping = search([turn], FAR, blue, ("T",))
+    assert hoping.plan is not None and hoping.plan.actions == ("T",)
+    assert search([turn], FAR, blue, ("T",), settings=PlannerSettings(combinations=1)).plan is None
+    with pytest.raises(ValueError, match="combinations"):
+        PlannerSettings(combinations=0)
+
+
 def test_a_plan_chains_rules_to_a_condition_goal():
     plan = find_plan([grow()], FAR, GoalCondition(Condition("RedWall", ">", 5000)), ("F", "B"))
     assert plan.actions == ("F", "F")

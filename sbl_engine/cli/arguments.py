@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-__all__ = ["UNTIL", "count"]
+__all__ = ["UNTIL", "count", "positive"]
 
 UNTIL = ("plan", "seen")
 """``--until``'s choices (``sbl learn``, ``sbl plan``): the goal is reached only by a plan, or when first seen."""
@@ -22,4 +22,16 @@ def count(text: str) -> int:
         value = -1
     if value < 0:
         raise argparse.ArgumentTypeError(f"expected a whole number 0 or more, not {text!r}")
+    return value
+
+
+def positive(text: str) -> int:
+    """A whole number, 1 or more (``--combinations``).
+
+    Raises:
+        argparse.ArgumentTypeError: anything else; argparse turns it into exit 2.
+    """
+    value = count(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number 1 or more, not {text!r}")
     return value

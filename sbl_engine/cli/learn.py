@@ -32,7 +32,8 @@ restored, and ``--max-actions`` and ``--goal-after`` count the whole life's
 actions, so that the same command line with ``--resume`` ends as the run
 would have ended without stopping. ``--branching`` turns on probabilistic rules
 (section VIII, ``Agent(branching=Branching())``); a resumed run needs it again.
-``--learn-priority`` (``action``, the
+``--combinations N`` lets the planner's forecast of an action take up to N ways its rules' disjunctions
+may come true (1, the robot's default: as they last came true). ``--learn-priority`` (``action``, the
 default, or ``operator``) lets the learner adapt creation's operator order
 from the surprises of each operator's rules (:mod:`sbl_engine.learner.priority`);
 the summary then names the order each action ended with (``creation_priority``
@@ -49,12 +50,15 @@ from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
 
-from .arguments import UNTIL, count
+from .arguments import UNTIL, count, positive
 
 if TYPE_CHECKING:
     from sbl_engine.learner.branching import Branching
 
 __all__ = ["learn", "register"]
+
+ROBOT_COMBINATIONS = 1
+"""``--combinations``'s default: the robot's planner's (:data:`sbl_engine.experiments.run.ROBOT_PLANNER`)."""
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -62,6 +66,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     from sbl_engine.experiments.checkpoint import DEFAULT_EVERY
     from sbl_engine.experiments.presets import PRESETS
     from sbl_engine.planning.planner import MAGNITUDES
+    from sbl_engine.planning.prediction import MAX_COMBINATIONS
 
     parser = subparsers.add_parser(
         "learn",
@@ -106,6 +111,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         default="nearest",
         help="where the planner's forecasts take magnitudes from: the remembered instance most like "
         "the state (default) or each rule's last success (the paper's record)",
+    )
+    parser.add_argument(
+        "--combinations",
+        type=positive,
+        default=ROBOT_COMBINATIONS,
+        metavar="N",
+        help="how many ways the matching rules of an action may come true together in the planner's "
+        f"forecasts (default: {ROBOT_COMBINATIONS}, as they last came true; the engine's is {MAX_COMBINATIONS})",
     )
     parser.add_argument(
         "--until",
@@ -209,7 +222,7 @@ def learn(args: argparse.Namespace) -> int:
             on_event=on_event,
             continue_run=resume is not None,
             checkpoint=checkpointer,
-            planner=PlannerSettings(magnitudes=args.magnitudes),
+            planner=PlannerSettings(magnitudes=args.magnitudes, combinations=args.combinations),
             branching=_branching() if args.branching else None,
             priority_learning=args.learn_priority,
             success_rates=args.success_rates,

@@ -128,9 +128,10 @@ def _without_range(observation: Observation) -> Observation:
 
 Robot = RobotEnvironment | VisionOnly
 
-ROBOT_PLANNER = PlannerSettings(magnitudes="nearest")
+ROBOT_PLANNER = PlannerSettings(magnitudes="nearest", combinations=1)
 """The planner of robot runs: the engine's bounds, magnitudes from the nearest remembered instance
-(``docs/algorithm.md``, *Magnitudes from the nearest remembered instance*)."""
+(``docs/algorithm.md``, *Magnitudes from the nearest remembered instance*), and each action forecast
+as its rules last came true (*Disjunctions*)."""
 
 
 def environment_for(world: str, chosen: Preset, seed: int) -> Robot:

@@ -59,7 +59,7 @@ from sbl_rules.learning import PlanStep
 
 from .goals import Goal, GoalScene, SceneMatcher, ToleranceMatcher
 from .magnitudes import NearestInstances
-from .prediction import Forecaster, Instance, own_instance
+from .prediction import MAX_COMBINATIONS, Forecaster, Instance, own_instance
 
 __all__ = [
     "DEFAULT_SETTINGS",
@@ -108,6 +108,10 @@ class PlannerSettings:
         reliability_cost: what a step pays for each rule it relies on, times the rule's doubt
             ``1 - reliability`` (its Laplace-smoothed failure rate, issue 9's success rates); 0
             (default) plans as the paper does, every rule trusted alike.
+        combinations: the most ways the matching prediction rules of one action are taken to come
+            true together (the preferred first: each rule's way that held on its last success);
+            1 forecasts each action as its rules last came true, and the search does not choose
+            among their disjunctions (the robot's planner, ``docs/algorithm.md``, *Disjunctions*).
     """
 
     budget: int = 600
@@ -116,8 +120,11 @@ class PlannerSettings:
     uncertainty_cost: float = 1.0
     magnitudes: str = "last"
     reliability_cost: float = 0.0
+    combinations: int = MAX_COMBINATIONS
 
     def __post_init__(self) -> None:
+        if self.combinations < 1:
+            raise ValueError(f"combinations must be at least 1, not {self.combinations}")
         if self.magnitudes not in MAGNITUDES:
             raise ValueError(f"unknown magnitudes {self.magnitudes!r}: expected one of {list(MAGNITUDES)}")
 
@@ -274,7 +281,7 @@ def search(
     if goal.reached(start, target.matcher):
         return SearchResult(Plan(()), 0)
     nearest = NearestInstances(experience) if settings.magnitudes == "nearest" else None
-    forecaster = Forecaster(_Instances(index), nearest if nearest else None)
+    forecaster = Forecaster(_Instances(index), nearest if nearest else None, settings.combinations)
     root: _Key = (start, frozenset(), frozenset())
     best: dict[_Key, int] = {root: 0}
     parent: dict[_Key, tuple[_Key, PlanStep]] = {}

@@ -92,7 +92,8 @@ _RELATIONS = {
 MAX_ALTERNATIVES = 3
 """The most ways of coming true considered for one rule's predictions."""
 MAX_COMBINATIONS = 4
-"""The most ways the matching prediction rules of one action are taken to come true together."""
+"""The most ways the matching prediction rules of one action are taken to come true together, by default
+(:attr:`~.planner.PlannerSettings.combinations`)."""
 MAX_OUTCOMES = 8
 """The most forecasts of one action from one observation."""
 
@@ -184,9 +185,15 @@ class Forecaster:
     The rules must not change while a forecaster is in use.
     """
 
-    def __init__(self, instance_of: InstanceOf = own_instance, nearest: NearestInstances | None = None) -> None:
+    def __init__(
+        self,
+        instance_of: InstanceOf = own_instance,
+        nearest: NearestInstances | None = None,
+        combinations: int = MAX_COMBINATIONS,
+    ) -> None:
         self._instance_of = instance_of
         self._nearest = nearest
+        self._most = combinations
         self._near_effects: dict[tuple[str, int, int], list[_Effect]] = {}
         self._named: dict[tuple[str, int], frozenset[tuple[str, int]]] = {}
         self._plans: dict[str, tuple[Instance | None, list[list[Prediction]], frozenset[str]]] = {}
@@ -300,7 +307,7 @@ class Forecaster:
         sizes = [len(self._way_effects(rule)) or 1 for rule in rules]
         bases = []
         made: set[tuple] = set()
-        for pick in _cheapest_picks(sizes, MAX_COMBINATIONS * 2):
+        for pick in _cheapest_picks(sizes, self._most * 2):
             features = {name: list(state) for name, state in observation.features.items()}
             sensors, appeared = dict(observation.sensors), set[str]()
             for rule, index in zip(rules, pick, strict=True):
@@ -318,7 +325,7 @@ class Forecaster:
             if key in made:
                 continue
             made.add(key)
-            if len(made) > MAX_COMBINATIONS:
+            if len(made) > self._most:
                 break
             doubts = {
                 rule.id: self._doubts(rule, observation, predicted, index)
