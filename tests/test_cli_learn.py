@@ -96,6 +96,7 @@ def test_interactive_enter_confirms_the_recommended_action(monkeypatch, capsys):
         (["--max-actions", "-3"], "expected a whole number"),
         (["--seed", "x"], "expected a whole number"),
         (["--combinations", "0"], "expected a whole number 1 or more"),
+        (["--combinations", "x"], "expected a whole number 1 or more"),
         (["--goal", "(OBJ1, %, 0)", "--goal-scene", "red-blue"], "not allowed with argument"),
     ],
 )

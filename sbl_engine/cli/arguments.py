@@ -31,7 +31,10 @@ def positive(text: str) -> int:
     Raises:
         argparse.ArgumentTypeError: anything else; argparse turns it into exit 2.
     """
-    value = count(text)
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
     if value < 1:
         raise argparse.ArgumentTypeError(f"expected a whole number 1 or more, not {text!r}")
     return value
