@@ -16,25 +16,23 @@ def count(text: str) -> int:
     Raises:
         argparse.ArgumentTypeError: anything else; argparse turns it into exit 2.
     """
-    try:
-        value = int(text)
-    except ValueError:
-        value = -1
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected a whole number 0 or more, not {text!r}")
-    return value
+    return _at_least(text, 0)
 
 
 def positive(text: str) -> int:
-    """A whole number, 1 or more (``--combinations``).
+    """A whole number, 1 or more (``--combinations``; ``sbl experiments``' ``--seeds``, ``--max-actions``, ``--workers``).
 
     Raises:
         argparse.ArgumentTypeError: anything else; argparse turns it into exit 2.
     """
+    return _at_least(text, 1)
+
+
+def _at_least(text: str, lowest: int) -> int:
     try:
         value = int(text)
     except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number 1 or more, not {text!r}")
+        value = lowest - 1
+    if value < lowest:
+        raise argparse.ArgumentTypeError(f"expected a whole number {lowest} or more, not {text!r}")
     return value

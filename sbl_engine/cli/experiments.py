@@ -34,6 +34,8 @@ from typing import Any
 
 from sbl_rules import ModelError
 
+from .arguments import positive
+
 __all__ = ["experiments", "parse_sets", "register"]
 
 
@@ -52,16 +54,6 @@ def parse_sets(text: str) -> tuple[str, ...]:
     return names
 
 
-def _positive(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number 1 or more, not {text!r}")
-    return value
-
-
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     """Add ``experiments`` to the ``sbl`` parser."""
     parser = subparsers.add_parser(
@@ -70,10 +62,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         description="Run Table 1's sets over seeds and print Table 2 beside the paper's.",
     )
     parser.add_argument("--sets", type=parse_sets, default=None, metavar="A,...,H", help="the sets (default: all)")
-    parser.add_argument("--seeds", type=_positive, default=20, metavar="N", help="seeds a set (default: 20)")
+    parser.add_argument("--seeds", type=positive, default=20, metavar="N", help="seeds a set (default: 20)")
     parser.add_argument("--world", default="box", metavar="W", help="world name or file (default: box)")
-    parser.add_argument("--max-actions", type=_positive, default=400, metavar="K", help="budget a run (default: 400)")
-    parser.add_argument("--workers", type=_positive, default=None, metavar="K", help="processes (default: cores)")
+    parser.add_argument("--max-actions", type=positive, default=400, metavar="K", help="budget a run (default: 400)")
+    parser.add_argument("--workers", type=positive, default=None, metavar="K", help="processes (default: cores)")
     parser.add_argument("--dask", metavar="ADDRESS", help="run on the Dask scheduler at ADDRESS instead")
     parser.add_argument("--out", metavar="DIR", help="write table.md, table.json, runs.json and table.png here")
     parser.add_argument(
