@@ -20,7 +20,7 @@ def count(text: str) -> int:
 
 
 def positive(text: str) -> int:
-    """A whole number, 1 or more (``--combinations``; ``sbl experiments``' ``--seeds``, ``--max-actions``, ``--workers``).
+    """A whole number, 1 or more (``sbl learn --combinations``; ``sbl experiments --seeds``, ``--workers``, ...).
 
     Raises:
         argparse.ArgumentTypeError: anything else; argparse turns it into exit 2.

@@ -88,7 +88,7 @@ class GoalScene:
         A size's term has no bound: a wall ten times too small is farther from the scene than a wall
         five times too small, and an approach across the box must look like progress at every step,
         or the search spends its budget on the turns around a far wall (``docs/algorithm.md``,
-        *Search*). The terms are added in name order: a sum in set order would differ in its last
+        *A size's term has no bound*). The terms are added in name order: a sum in set order would differ in its last
         bits from one process to another (string hashing is salted), and so would the search's ties."""
         total = 0.0
         for name in sorted(observation.features.keys() | self.scene.features.keys()):
