@@ -126,7 +126,13 @@ def test_bad_requests_exit_2_with_one_message(argv, message, capsys, tmp_path, m
 
 
 def test_combinations_defaults_to_the_robots_planner():
-    from sbl_engine.cli.learn import ROBOT_COMBINATIONS
+    import argparse
+
+    from sbl_engine.cli.learn import register, robot_planner
     from sbl_engine.experiments.run import ROBOT_PLANNER
 
-    assert ROBOT_COMBINATIONS == ROBOT_PLANNER.combinations == 1
+    parser = argparse.ArgumentParser()
+    register(parser.add_subparsers())
+    assert robot_planner(parser.parse_args(["learn"])) == ROBOT_PLANNER and ROBOT_PLANNER.combinations == 1
+    chosen = robot_planner(parser.parse_args(["learn", "--combinations", "3", "--magnitudes", "last"]))
+    assert (chosen.combinations, chosen.magnitudes) == (3, "last")

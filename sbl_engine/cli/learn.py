@@ -54,11 +54,9 @@ from .arguments import UNTIL, count, positive
 
 if TYPE_CHECKING:
     from sbl_engine.learner.branching import Branching
+    from sbl_engine.planning.planner import PlannerSettings
 
 __all__ = ["learn", "register"]
-
-ROBOT_COMBINATIONS = 1
-"""``--combinations``'s default: the robot's planner's (:data:`sbl_engine.experiments.run.ROBOT_PLANNER`)."""
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -115,10 +113,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument(
         "--combinations",
         type=positive,
-        default=ROBOT_COMBINATIONS,
+        default=None,
         metavar="N",
         help="how many ways the matching rules of an action may come true together in the planner's "
-        f"forecasts (default: {ROBOT_COMBINATIONS}, as they last came true; the engine's is {MAX_COMBINATIONS})",
+        f"forecasts (default: the robot planner's 1, as they last came true; the engine's is {MAX_COMBINATIONS})",
     )
     parser.add_argument(
         "--until",
@@ -193,7 +191,6 @@ def learn(args: argparse.Namespace) -> int:
     """Run ``sbl learn``; returns the exit status."""
     from sbl_engine.experiments.checkpoint import DEFAULT_EVERY, EXIT_STATUS, Checkpointer
     from sbl_engine.experiments.run import run_learning
-    from sbl_engine.planning.planner import PlannerSettings
     from sbl_rules.io.formats import load_model
 
     if args.checkpoint_every is not None and args.out is None:
@@ -222,7 +219,7 @@ def learn(args: argparse.Namespace) -> int:
             on_event=on_event,
             continue_run=resume is not None,
             checkpoint=checkpointer,
-            planner=PlannerSettings(magnitudes=args.magnitudes, combinations=args.combinations),
+            planner=robot_planner(args),
             branching=_branching() if args.branching else None,
             priority_learning=args.learn_priority,
             success_rates=args.success_rates,
@@ -283,3 +280,14 @@ def _print_summary(summary: dict[str, object], out: str | None) -> None:
         print(f"goal seen without a plan {summary['seen_by_chance']} time(s) before, and pursued on")
     if out is not None:
         print(f"model saved to {out}")
+
+
+def robot_planner(args: argparse.Namespace) -> PlannerSettings:
+    """The robot's planner (:data:`~sbl_engine.experiments.run.ROBOT_PLANNER`) with ``--magnitudes`` and
+    ``--combinations`` applied."""
+    from dataclasses import replace
+
+    from sbl_engine.experiments.run import ROBOT_PLANNER
+
+    combinations = ROBOT_PLANNER.combinations if args.combinations is None else args.combinations
+    return replace(ROBOT_PLANNER, magnitudes=args.magnitudes, combinations=combinations)
