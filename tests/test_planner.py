@@ -3,7 +3,17 @@
 import pytest
 from processes import outputs_under_hash_seeds
 
-from sbl_engine.learner import Agent, GoalReached, GoalSeen, GoalSet, PlanAbandoned, PlanFound, PlanNotFound, Surprise
+from sbl_engine.learner import (
+    ActionChosen,
+    Agent,
+    GoalReached,
+    GoalSeen,
+    GoalSet,
+    PlanAbandoned,
+    PlanFound,
+    PlanNotFound,
+    Surprise,
+)
 from sbl_engine.planning import (
     GoalCondition,
     GoalScene,
@@ -447,6 +457,18 @@ def test_a_goal_seen_without_a_plan_stays_the_goal_until_a_plan_reaches_it():
     seen = [e.step for e in events if isinstance(e, GoalSeen)]
     assert seen[0] == 400 and all(step < reached[0].step for step in seen)
     assert agent.counters.goals_reached == 1
+
+
+def test_with_no_plan_the_next_action_is_exploration():
+    world = SymbolicWorld(pose=(2, 3, 0))
+    agent = Agent(world, seed=0)
+    goal = world.scene_at((0, 0, 2))
+    assert goal != world.observe()
+    agent.set_goal(goal)
+    events = agent.step()
+    assert any(isinstance(e, PlanNotFound) for e in events), "an agent without rules finds no plan"
+    chosen = [e for e in events if isinstance(e, ActionChosen)]
+    assert [e.source for e in chosen] == ["explore"] and agent.plan is None
 
 
 def test_without_reach_by_plan_a_goal_in_view_is_reached_at_once():
