@@ -1,0 +1,247 @@
+"""Issue 6's end-to-end target over many seeds: does the goal come by plan in 9 of any 10?
+
+The target is ``sbl learn --world box --preset A --goal-scene red-blue --goal-after 60
+--max-actions 400``, which "reaches the goal by plan in at least 9 of any 10 seeds". Each seed is
+one such run, through the same :func:`~sbl_engine.experiments.run.run_learning` call as ``sbl
+learn`` makes with its defaults (the robot's planner, the goal pursued until a plan reaches it).
+The report gives every seed's action at which a plan reached the goal (``—``: not within the
+budget) with the chance sightings before it in brackets, in rows of ten seeds, each row's count
+by plan, and two readings of "any 10": the worst row, and the worst ten consecutive seeds.
+
+Usage::
+
+    python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
+        [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
+
+``--json`` prints one JSON object (the arguments, every run and the summary) instead of the
+table; ``--save FILE`` also writes it (atomically). Progress goes to standard error. The table
+depends only on the arguments; the JSON's ``seconds`` are wall-clock time.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_variable, "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import statistics  # noqa: E402
+import sys  # noqa: E402
+from collections.abc import Iterable, Sequence  # noqa: E402
+from concurrent.futures import Executor  # noqa: E402
+from dataclasses import asdict, dataclass  # noqa: E402
+from pathlib import Path  # noqa: E402
+from typing import Any  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from sbl_engine.experiments.run import run_learning  # noqa: E402
+from sbl_engine.experiments.sweep import process_executor  # noqa: E402
+from sbl_rules import SblError  # noqa: E402
+from sbl_rules.io.atomic import atomic_write  # noqa: E402
+
+WANTED = 9
+"""Runs by plan the target asks of any ten seeds."""
+
+ROW = 10
+"""Seeds a row of the table, and the width of the window "any 10" slides."""
+
+
+@dataclass(frozen=True, slots=True)
+class Target:
+    """What one seed's run is asked to do (the target command's arguments)."""
+
+    world: str = "box"
+    preset: str = "A"
+    goal_scene: str = "red-blue"
+    goal_after: int = 60
+    max_actions: int = 400
+
+
+DEFAULT = Target()
+"""The target command's own arguments."""
+
+
+def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
+    """One seed of the target: the run's summary, as ``sbl learn --json`` prints it."""
+    target, seed = task
+    result = run_learning(
+        world=target.world,
+        preset=target.preset,
+        seed=seed,
+        max_actions=target.max_actions,
+        goal=target.goal_scene,
+        goal_after=target.goal_after,
+        reach_by_plan=True,
+    )
+    return result.summary()
+
+
+def runs(target: Target, seeds: Sequence[int], executor: Executor | None = None) -> list[dict[str, Any]]:
+    """Every seed's summary, in the order of ``seeds`` (one line of progress a run on standard error)."""
+    tasks = [(target, seed) for seed in seeds]
+    results = map(run_seed, tasks) if executor is None else executor.map(run_seed, tasks)
+    done = []
+    for summary in results:
+        reached = summary["goal_at"] if summary["reached_by_plan"] else None
+        print(
+            f"seed {summary['seed']}: goal by plan at {reached}, {summary['seen_by_chance']} sightings, "
+            f"{summary['surprises']} surprises, {summary['seconds']} s",
+            file=sys.stderr,
+            flush=True,
+        )
+        done.append(summary)
+    return done
+
+
+def by_plan(summary: dict[str, Any]) -> bool:
+    """Whether the run's goal was reached by a plan."""
+    return bool(summary["goal_reached"] and summary["reached_by_plan"])
+
+
+def cell(summary: dict[str, Any]) -> str:
+    """A seed's cell: the action a plan reached the goal at, or ``—``; chance sightings in brackets."""
+    text = str(summary["goal_at"]) if by_plan(summary) else "—"
+    return f"{text} ({summary['seen_by_chance']})" if summary["seen_by_chance"] else text
+
+
+def rows(results: Sequence[dict[str, Any]]) -> list[list[dict[str, Any]]]:
+    """The runs in rows of :data:`ROW` seeds, each row the seeds ``10k .. 10k + 9`` present in ``results``."""
+    grouped: dict[int, list[dict[str, Any]]] = {}
+    for summary in sorted(results, key=lambda run: run["seed"]):
+        grouped.setdefault(summary["seed"] // ROW, []).append(summary)
+    return [grouped[key] for key in sorted(grouped)]
+
+
+def worst_window(results: Sequence[dict[str, Any]], width: int = ROW) -> tuple[int, int] | None:
+    """The first seed and the count by plan of the ``width`` consecutive seeds with the fewest by plan,
+    or ``None`` when the seeds hold no ``width`` consecutive ones."""
+    reached = {run["seed"]: by_plan(run) for run in results}
+    worst: tuple[int, int] | None = None
+    for first in sorted(reached):
+        window = range(first, first + width)
+        if all(seed in reached for seed in window):
+            count = sum(reached[seed] for seed in window)
+            if worst is None or count < worst[1]:
+                worst = (first, count)
+    return worst
+
+
+def summarise(results: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """The figures of the target: runs by plan, rows, the worst row and window, and the median actions.
+
+    ``met`` is whether every full row and every ten consecutive seeds have :data:`WANTED` runs by plan,
+    ``None`` without a full row of ten."""
+    table = rows(results)
+    counts = [sum(by_plan(run) for run in row) for row in table]
+    full = [count for row, count in zip(table, counts, strict=True) if len(row) == ROW]
+    window = worst_window(results)
+    reached = [run["goal_at"] for run in results if by_plan(run)]
+    return {
+        "runs": len(results),
+        "by_plan": len(reached),
+        "rows": [
+            {"first": row[0]["seed"], "seeds": len(row), "by_plan": count}
+            for row, count in zip(table, counts, strict=True)
+        ],
+        "worst_row": min(full) if full else None,
+        "worst_window": None if window is None else {"first": window[0], "by_plan": window[1]},
+        "met": None if not full else min(full) >= WANTED and (window is None or window[1] >= WANTED),
+        "median_actions": statistics.median(reached) if reached else None,
+        "failures": [run["seed"] for run in results if not by_plan(run)],
+    }
+
+
+def markdown(results: Sequence[dict[str, Any]], target: Target) -> str:
+    """The table of ``docs/experiments.md`` (*The end-to-end target*) and the summary below it."""
+    lines = [
+        f"`sbl learn --world {target.world} --preset {target.preset} --goal-scene {target.goal_scene} "
+        f"--goal-after {target.goal_after} --max-actions {target.max_actions}`: the action a plan reached the "
+        "goal at (in brackets, chance sightings before it; — not reached).",
+        "",
+        "| seeds | " + " | ".join(f"+{k}" for k in range(ROW)) + " | by plan |",
+        "|---" * (ROW + 2) + "|",
+    ]
+    for row in rows(results):
+        first = row[0]["seed"] // ROW * ROW
+        cells = {run["seed"] - first: cell(run) for run in row}
+        count = sum(by_plan(run) for run in row)
+        values = [cells.get(k, "") for k in range(ROW)]
+        lines.append(f"| {first}-{first + ROW - 1} | " + " | ".join(values) + f" | **{count} / {len(row)}** |")
+    figures = summarise(results)
+    window = figures["worst_window"]
+    lines += [
+        "",
+        f"By plan: {figures['by_plan']} of {figures['runs']}; "
+        + (f"worst row of ten: {figures['worst_row']}; " if figures["worst_row"] is not None else "no full row; ")
+        + (
+            f"worst ten consecutive seeds: {window['by_plan']} (from seed {window['first']}); "
+            if window is not None
+            else "no ten consecutive seeds; "
+        )
+        + f"median actions to the goal: {figures['median_actions']}; "
+        + {True: "9 of any 10: met.", False: "9 of any 10: not met.", None: "9 of any 10: fewer than ten seeds."}[
+            figures["met"]
+        ],
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def seed_range(text: str) -> list[int]:
+    """``"0-39"`` or ``"7"`` as the seeds it names.
+
+    Raises:
+        argparse.ArgumentTypeError: not a seed or a range ``LO-HI`` of seeds, with ``LO <= HI``.
+    """
+    low, _, high = text.partition("-")
+    try:
+        first, last = int(low), int(high) if high else int(low)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected seeds as N or LO-HI, not {text!r}") from None
+    if first < 0 or last < first:
+        raise argparse.ArgumentTypeError(f"expected seeds LO-HI with 0 <= LO <= HI, not {text!r}")
+    return list(range(first, last + 1))
+
+
+def report(target: Target, seeds: Iterable[int], workers: int) -> dict[str, Any]:
+    """Run the seeds (in ``workers`` processes when more than one) and gather the JSON report."""
+    chosen = list(seeds)
+    if workers == 1:
+        done = runs(target, chosen)
+    else:
+        with process_executor(workers) as pool:
+            done = runs(target, chosen, pool)
+    return {"target": asdict(target), "runs": done, "summary": summarise(done)}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the target over the seeds and print the table (or the JSON report)."""
+    parser = argparse.ArgumentParser(prog=Path(__file__).name, description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=seed_range, default=seed_range("0-39"), help="N or LO-HI (default 0-39)")
+    parser.add_argument("--workers", type=int, default=1, help="processes (default 1: serially, here)")
+    parser.add_argument("--world", default=DEFAULT.world)
+    parser.add_argument("--preset", default=DEFAULT.preset)
+    parser.add_argument("--goal-scene", default=DEFAULT.goal_scene)
+    parser.add_argument("--goal-after", type=int, default=DEFAULT.goal_after)
+    parser.add_argument("--max-actions", type=int, default=DEFAULT.max_actions)
+    parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
+    parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
+    args = parser.parse_args(argv)
+    if args.workers < 1 or args.goal_after < 0 or args.max_actions < 0:
+        parser.error("--workers must be at least 1, --goal-after and --max-actions not negative")
+    target = Target(args.world, args.preset, args.goal_scene, args.goal_after, args.max_actions)
+    try:
+        data = report(target, args.seeds, args.workers)
+    except SblError as error:
+        parser.exit(2, f"{parser.prog}: error: {error}\n")
+    text = json.dumps(data, indent=2) + "\n"
+    if args.save is not None:
+        atomic_write(args.save, text)
+    sys.stdout.write(text if args.json else markdown(data["runs"], target))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,78 @@
+"""``benchmarks/target.py``: issue 6's target over seeds, as ``sbl learn`` runs it, and its "9 of any 10"."""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from benchmarks.target import Target, cell, main, markdown, run_seed, seed_range, summarise, worst_window
+from sbl_engine.cli import main as sbl
+
+
+def run(seed, reached=True, at=70, seen=0):
+    """A run's summary as far as the report reads it."""
+    return {
+        "seed": seed,
+        "goal_reached": reached,
+        "reached_by_plan": reached,
+        "goal_at": at if reached else None,
+        "seen_by_chance": seen,
+    }
+
+
+def test_a_seed_runs_as_sbl_learn_json_runs_it(capsys):
+    argv = ["learn", "--world", "box", "--preset", "A", "--seed", "0", "--goal-scene", "red-blue"]
+    assert sbl([*argv, "--goal-after", "60", "--max-actions", "70", "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
+    ours = run_seed((Target(max_actions=70), 0))
+    assert {k: v for k, v in ours.items() if k != "seconds"} == {k: v for k, v in printed.items() if k != "seconds"}
+
+
+def test_seeds_are_one_seed_or_a_range():
+    assert seed_range("7") == [7] and seed_range("3-5") == [3, 4, 5]
+    for bad in ("x", "5-2", "-1", "1-y"):
+        with pytest.raises(argparse.ArgumentTypeError):
+            seed_range(bad)
+
+
+def test_a_cell_is_the_action_by_plan_with_its_chance_sightings():
+    assert cell(run(0, at=63)) == "63" and cell(run(1, at=90, seen=2)) == "90 (2)"
+    assert cell(run(2, reached=False)) == "—" and cell(run(3, reached=False, seen=1)) == "— (1)"
+    chance = {**run(4), "reached_by_plan": False}
+    assert cell(chance) == "—", "a goal reached without a plan does not count"
+
+
+def test_nine_in_every_row_is_not_nine_in_any_ten():
+    results = [run(seed, reached=seed not in (7, 12)) for seed in range(20)]
+    figures = summarise(results)
+    assert [row["by_plan"] for row in figures["rows"]] == [9, 9] and figures["worst_row"] == 9
+    assert worst_window(results) == (3, 8), "seeds 3-12 hold both failures"
+    assert figures["met"] is False and figures["failures"] == [7, 12] and figures["by_plan"] == 18
+    assert summarise([run(seed, reached=seed != 9) for seed in range(20)])["met"] is True
+
+
+def test_fewer_than_ten_seeds_are_not_judged():
+    figures = summarise([run(seed) for seed in range(4)])
+    assert figures["met"] is None and figures["worst_row"] is None and figures["worst_window"] is None
+    assert "fewer than ten seeds" in markdown([run(seed) for seed in range(4)], Target())
+
+
+def test_the_table_puts_each_seed_in_its_column():
+    text = markdown([run(10, at=61), run(13, reached=False, seen=1), run(19, at=99)], Target())
+    row = next(line for line in text.splitlines() if line.startswith("| 10-19 |"))
+    cells = [part.strip() for part in row.strip("|").split("|")]
+    assert cells == ["10-19", "61", "", "", "— (1)", "", "", "", "", "", "99", "**2 / 3**"]
+    assert "--goal-scene red-blue --goal-after 60 --max-actions 400" in text
+
+
+def test_bad_arguments_exit_with_one_line(capsys):
+    for argv in (["--seeds", "5-2"], ["--workers", "0"], ["--seeds", "0", "--world", "nowhere"]):
+        with pytest.raises(SystemExit) as stopped:
+            main(argv)
+        assert stopped.value.code == 2
+        error = capsys.readouterr().err
+        assert "Traceback" not in error and error.strip().splitlines()[-1].startswith("target.py: error:")
