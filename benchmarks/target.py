@@ -85,7 +85,7 @@ def runs(target: Target, seeds: Sequence[int], executor: Executor | None = None)
     results = map(run_seed, tasks) if executor is None else executor.map(run_seed, tasks)
     done = []
     for summary in results:
-        reached = summary["goal_at"] if summary["reached_by_plan"] else None
+        reached = summary["goal_at"] if by_plan(summary) else None
         print(
             f"seed {summary['seed']}: goal by plan at {reached}, {summary['seen_by_chance']} sightings, "
             f"{summary['surprises']} surprises, {summary['seconds']} s",
