@@ -6,7 +6,10 @@ one such run, through the same :func:`~sbl_engine.experiments.run.run_learning` 
 learn`` makes with its defaults (the robot's planner, the goal pursued until a plan reaches it).
 The report gives every seed's action at which a plan reached the goal (``—``: not within the
 budget) with the chance sightings before it in brackets, in rows of ten seeds, each row's count
-by plan, and two readings of "any 10": the worst row, and the worst ten consecutive seeds.
+by plan, and two readings of "any 10": the worst row, and the worst ten consecutive seeds. Each
+run also records how far the robot was from the goal scene's pose when the goal was given
+(``distance_at_goal``, inches), and the report counts the runs by plan in bands of that distance:
+what limits the target is crossing the box (``docs/experiments.md``, *The end-to-end target*).
 
 Usage::
 
@@ -27,19 +30,23 @@ for _variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import argparse  # noqa: E402
 import json  # noqa: E402
+import math  # noqa: E402
 import statistics  # noqa: E402
 import sys  # noqa: E402
-from collections.abc import Iterable, Sequence  # noqa: E402
+from collections.abc import Callable, Iterable, Sequence  # noqa: E402
 from concurrent.futures import Executor  # noqa: E402
 from dataclasses import asdict, dataclass  # noqa: E402
+from itertools import pairwise  # noqa: E402
 from pathlib import Path  # noqa: E402
 from typing import Any  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sbl_engine.experiments.run import run_learning  # noqa: E402
+from sbl_engine.experiments.presets import preset  # noqa: E402
+from sbl_engine.experiments.run import environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
-from sbl_rules import SblError  # noqa: E402
+from sbl_engine.robot import load_world  # noqa: E402
+from sbl_rules import SblError, WorldModel  # noqa: E402
 from sbl_rules.io.atomic import atomic_write  # noqa: E402
 
 WANTED = 9
@@ -63,10 +70,24 @@ class Target:
 DEFAULT = Target()
 """The target command's own arguments."""
 
+BANDS = (15.0, 25.0, 35.0)
+"""The edges, in inches, of the bands of distance from the goal's pose that the report counts runs in."""
+
 
 def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
-    """One seed of the target: the run's summary, as ``sbl learn --json`` prints it."""
+    """One seed of the target: the run's summary, as ``sbl learn --json`` prints it, and
+    ``distance_at_goal``: inches from the goal scene's pose to the robot's when the goal was given
+    (``None`` when the run ended before)."""
     target, seed = task
+    where: list[tuple[float, float]] = []
+
+    def at_assignment(actions: int, model: Callable[[], WorldModel]) -> bool:
+        if actions == target.goal_after and not where:
+            learner = model().learner
+            if learner is not None and learner.environment is not None:
+                where.append((learner.environment.x, learner.environment.y))
+        return False
+
     result = run_learning(
         world=target.world,
         preset=target.preset,
@@ -75,8 +96,39 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         goal=target.goal_scene,
         goal_after=target.goal_after,
         reach_by_plan=True,
+        checkpoint=at_assignment,
     )
-    return result.summary()
+    if target.goal_after == 0:
+        start = environment_for(target.world, preset(target.preset), seed).pose
+        where.append((start.x, start.y))
+    goal = load_world(target.world).goals[target.goal_scene]
+    distance = round(math.hypot(where[0][0] - goal.x, where[0][1] - goal.y), 1) if where else None
+    return {**result.summary(), "distance_at_goal": distance}
+
+
+def band(distance: float | None) -> str:
+    """The name of the band of :data:`BANDS` that ``distance`` falls in (``"n/a"`` for ``None``)."""
+    if distance is None:
+        return "n/a"
+    low = 0.0
+    for edge in BANDS:
+        if distance < edge:
+            return f"{low:g}-{edge:g} in"
+        low = edge
+    return f"{low:g}+ in"
+
+
+def by_distance(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """For each band of distance at the goal's assignment that holds runs, nearest first: its runs and
+    how many reached the goal by plan."""
+    edges = (0.0, *BANDS)
+    names = [f"{low:g}-{high:g} in" for low, high in pairwise(edges)] + [f"{edges[-1]:g}+ in", "n/a"]
+    counts: dict[str, list[int]] = {name: [0, 0] for name in names}
+    for run in results:
+        tally = counts[band(run.get("distance_at_goal"))]
+        tally[0] += 1
+        tally[1] += by_plan(run)
+    return [{"band": name, "runs": runs, "by_plan": hits} for name, (runs, hits) in counts.items() if runs]
 
 
 def runs(target: Target, seeds: Sequence[int], executor: Executor | None = None) -> list[dict[str, Any]]:
@@ -151,6 +203,7 @@ def summarise(results: Sequence[dict[str, Any]]) -> dict[str, Any]:
         "met": None if not full else min(full) >= WANTED and (window is None or window[1] >= WANTED),
         "median_actions": statistics.median(reached) if reached else None,
         "failures": [run["seed"] for run in results if not by_plan(run)],
+        "by_distance": by_distance(results),
     }
 
 
@@ -185,6 +238,10 @@ def markdown(results: Sequence[dict[str, Any]], target: Target) -> str:
         + {True: "9 of any 10: met.", False: "9 of any 10: not met.", None: "9 of any 10: fewer than ten seeds."}[
             figures["met"]
         ],
+        "",
+        "By distance from the goal's pose when the goal was given: "
+        + "; ".join(f"{row['band']}: {row['by_plan']} of {row['runs']}" for row in figures["by_distance"])
+        + ".",
     ]
     return "\n".join(lines) + "\n"
 

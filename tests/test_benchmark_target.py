@@ -9,11 +9,22 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.target import Target, cell, main, markdown, run_seed, seed_range, summarise, worst_window
+from benchmarks.target import (
+    Target,
+    band,
+    by_distance,
+    cell,
+    main,
+    markdown,
+    run_seed,
+    seed_range,
+    summarise,
+    worst_window,
+)
 from sbl_engine.cli import main as sbl
 
 
-def run(seed, reached=True, at=70, seen=0):
+def run(seed, reached=True, at=70, seen=0, distance=20.0):
     """A run's summary as far as the report reads it."""
     return {
         "seed": seed,
@@ -21,15 +32,49 @@ def run(seed, reached=True, at=70, seen=0):
         "reached_by_plan": reached,
         "goal_at": at if reached else None,
         "seen_by_chance": seen,
+        "distance_at_goal": distance,
     }
 
 
 def test_a_seed_runs_as_sbl_learn_json_runs_it(capsys):
+    """The same figures (noting where the robot was when the goal was given changes nothing)."""
     argv = ["learn", "--world", "box", "--preset", "A", "--seed", "0", "--goal-scene", "red-blue"]
     assert sbl([*argv, "--goal-after", "60", "--max-actions", "70", "--json"]) == 0
     printed = json.loads(capsys.readouterr().out.splitlines()[-1])
     ours = run_seed((Target(max_actions=70), 0))
-    assert {k: v for k, v in ours.items() if k != "seconds"} == {k: v for k, v in printed.items() if k != "seconds"}
+    assert {k: v for k, v in ours.items() if k not in ("seconds", "distance_at_goal")} == {
+        k: v for k, v in printed.items() if k != "seconds"
+    }
+    assert 0 < ours["distance_at_goal"] < 48 * 2**0.5
+
+
+def test_the_distance_is_from_the_goal_pose_where_the_goal_was_given():
+    """Given at once, it is the start pose's distance; given after more actions than the run has, none."""
+    from sbl_engine.experiments.presets import preset
+    from sbl_engine.experiments.run import environment_for
+
+    start = environment_for("box", preset("A"), 3).pose
+    expected = round(((start.x - 37.0) ** 2 + (start.y - 37.0) ** 2) ** 0.5, 1)
+    assert run_seed((Target(goal_after=0, max_actions=0), 3))["distance_at_goal"] == expected
+    assert run_seed((Target(goal_after=5, max_actions=3), 3))["distance_at_goal"] is None
+
+
+def test_runs_are_counted_by_their_band_of_distance():
+    assert [band(d) for d in (0.0, 14.9, 15.0, 34.9, 35.0, 60.0, None)] == [
+        "0-15 in",
+        "0-15 in",
+        "15-25 in",
+        "25-35 in",
+        "35+ in",
+        "35+ in",
+        "n/a",
+    ]
+    results = [run(0, distance=3.0), run(1, reached=False, distance=40.0), run(2, distance=36.0)]
+    assert by_distance(results) == [
+        {"band": "0-15 in", "runs": 1, "by_plan": 1},
+        {"band": "35+ in", "runs": 2, "by_plan": 1},
+    ]
+    assert "0-15 in: 1 of 1; 35+ in: 1 of 2." in markdown(results, Target())
 
 
 def test_seeds_are_one_seed_or_a_range():
