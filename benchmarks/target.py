@@ -33,6 +33,7 @@ import json  # noqa: E402
 import math  # noqa: E402
 import statistics  # noqa: E402
 import sys  # noqa: E402
+from bisect import bisect_right  # noqa: E402
 from collections.abc import Callable, Iterable, Sequence  # noqa: E402
 from concurrent.futures import Executor  # noqa: E402
 from dataclasses import asdict, dataclass  # noqa: E402
@@ -73,6 +74,13 @@ DEFAULT = Target()
 BANDS = (15.0, 25.0, 35.0)
 """The edges, in inches, of the bands of distance from the goal's pose that the report counts runs in."""
 
+BAND_NAMES = (
+    *(f"{low:g}-{high:g} in" for low, high in pairwise((0.0, *BANDS))),
+    f"{BANDS[-1]:g}+ in",
+    "n/a",
+)
+"""The bands' names, nearest first; ``"n/a"`` holds the runs that ended before the goal was given."""
+
 
 def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
     """One seed of the target: the run's summary, as ``sbl learn --json`` prints it, and
@@ -108,22 +116,13 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
 
 def band(distance: float | None) -> str:
     """The name of the band of :data:`BANDS` that ``distance`` falls in (``"n/a"`` for ``None``)."""
-    if distance is None:
-        return "n/a"
-    low = 0.0
-    for edge in BANDS:
-        if distance < edge:
-            return f"{low:g}-{edge:g} in"
-        low = edge
-    return f"{low:g}+ in"
+    return BAND_NAMES[-1] if distance is None else BAND_NAMES[bisect_right(BANDS, distance)]
 
 
 def by_distance(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
     """For each band of distance at the goal's assignment that holds runs, nearest first: its runs and
     how many reached the goal by plan."""
-    edges = (0.0, *BANDS)
-    names = [f"{low:g}-{high:g} in" for low, high in pairwise(edges)] + [f"{edges[-1]:g}+ in", "n/a"]
-    counts: dict[str, list[int]] = {name: [0, 0] for name in names}
+    counts: dict[str, list[int]] = {name: [0, 0] for name in BAND_NAMES}
     for run in results:
         tally = counts[band(run.get("distance_at_goal"))]
         tally[0] += 1
