@@ -85,8 +85,12 @@ def test_json_output_is_one_object(capsys):
 
 
 def test_output_is_deterministic(capsys):
+    """The same query gives the same counterexample, whatever was asked before it in the process."""
     args = ("equivalent", "(RedWall, >) OR (Range, <, 3)", "(RedWall, >=)")
-    assert run(capsys, *args) == run(capsys, *args)
+    first = run(capsys, *args)
+    for other in ("(Range, <, 3)", "(RedWall, >) AND (BlueWall, x<)", "(RedWall, >=) OR (Range, >, 1)"):
+        run(capsys, "equivalent", other, "(RedWall, >=)")
+    assert run(capsys, *args) == first
 
 
 def test_a_syntax_error_is_located_and_exits_2(capsys):
