@@ -299,6 +299,46 @@ def test_a_long_approach_is_found_within_a_small_budget():
     assert found.plan is not None and found.plan.actions == ("F",) * 10
 
 
+def test_a_wall_turned_out_of_view_is_estimated_as_far_as_it_was_seen():
+    """Out of view, a wall the plan's start saw costs a turn back plus its size's term as it was then.
+
+    Costing only 1, a far wall out of view looked nearer than in view (1 against 10 steps here)."""
+    scene = GoalScene(Observation({"RedWall": (30000, 160, 70), "WhiteFloor": (20000, 160, 200)}))
+    start = Observation({"RedWall": (3000, 160, 70), "WhiteFloor": (40000, 160, 200)})
+    turned = Observation({"WhiteFloor": (40000, 160, 200)})
+    assert scene.estimate(turned) < scene.estimate(start)
+    assert scene.estimate(turned, start) == scene.estimate(start) + 1.0
+    unseen = Observation({"WhiteFloor": (40000, 160, 200)})
+    assert scene.estimate(turned, unseen) == scene.estimate(turned)
+    assert GoalCondition(RED).estimate(turned, start) == GoalCondition(RED).estimate(turned) == 1
+
+
+def _view(red, floor=40000):
+    walls = {"RedWall": (red, 160, 70)} if red else {}
+    return Observation({**walls, "WhiteFloor": (floor, 160, 200)})
+
+
+def test_turning_a_far_wall_out_of_view_does_not_take_the_budget_of_the_approach():
+    """From far, a turn that takes the goal's wall out of view must not look like progress, or A* expands
+    the turns at every step of the approach (18 expansions here, against the plan's 10)."""
+    approach = [
+        Rule(
+            "1",
+            RED,
+            "F",
+            And(Prediction("RedWall", ">"), Prediction("WhiteFloor", "<")),
+            before_past=_view(1000),
+            after_past=_view(2000, 38000),
+        ),
+        Rule("2", RED, "L", Prediction("RedWall", "~"), before_past=_view(1000), after_past=_view(0)),
+        Rule("3", RED, "R", Prediction("RedWall", "~"), before_past=_view(1000), after_past=_view(0)),
+    ]
+    scene = GoalScene(_view(12000, 20000))
+    found = search(approach, _view(1000), scene, ("L", "R", "F"), settings=PlannerSettings(budget=12))
+    assert found.plan is not None and found.plan.actions == ("F",) * 10
+    assert found.expanded == len(found.plan)
+
+
 GOALS = [(2, 2, 2), (0, 4, 4), (1, 0, 0), (1, 3, 4), (3, 1, 6)]
 STARTS = [(2, 3, 0), (0, 0, 2), (4, 5, 4)]
 

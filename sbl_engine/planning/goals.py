@@ -80,7 +80,7 @@ class GoalScene:
         """Whether ``observation`` counts as the scene by ``matcher``."""
         return matcher(observation, self.scene)
 
-    def estimate(self, observation: Observation) -> float:
+    def estimate(self, observation: Observation, last_seen: Observation | None = None) -> float:
         """A guess of the actions still needed: one per feature present in one and not the
         other, plus each size's ratio in steps of 25 % and each centroid's offset in 80 pixels
         (at most 2: two turns bring a feature from any place in the image to any other).
@@ -88,15 +88,25 @@ class GoalScene:
         A size's term has no bound: a wall ten times too small is farther from the scene than a wall
         five times too small, and an approach across the box must look like progress at every step,
         or the search spends its budget on the turns around a far wall (``docs/algorithm.md``,
-        *A size's term has no bound*). The terms are added in name order: a sum in set order would differ in its last
-        bits from one process to another (string hashing is salted), and so would the search's ties."""
+        *A size's term has no bound*). A feature of the scene that is out of view but was in view in
+        ``last_seen`` (the observation a plan starts from) costs one action to bring back into view
+        plus its size's term as it was seen there: turning away from a far wall does not bring it
+        nearer, and at a cost of 1 alone a far wall out of view looked nearer than in view
+        (*A wall turned away from is as far as it was*). The terms are added in name order: a sum in
+        set order would differ in its last bits from one process to another (string hashing is
+        salted), and so would the search's ties."""
         total = 0.0
         for name in sorted(observation.features.keys() | self.scene.features.keys()):
             seen, wanted = observation.feature(name), self.scene.feature(name)
+            if seen is None and wanted is not None and last_seen is not None:
+                seen_before = last_seen.feature(name)
+                if seen_before is not None:
+                    total += 1.0 + _size_term(seen_before.size, wanted.size)
+                    continue
             if seen is None or wanted is None:
                 total += 1.0
                 continue
-            total += abs(math.log((seen.size + 1) / (wanted.size + 1))) / _SIZE_STEP
+            total += _size_term(seen.size, wanted.size)
             total += min(2.0, (abs(seen.x - wanted.x) + abs(seen.y - wanted.y)) / _POSITION_STEP)
         return total
 
@@ -115,9 +125,15 @@ class GoalCondition:
         """Whether the clause holds on ``observation``."""
         return holds(self.clause, observation)
 
-    def estimate(self, observation: Observation) -> float:
-        """The number of atoms still false (an AND adds its parts, an OR takes its best)."""
+    def estimate(self, observation: Observation, last_seen: Observation | None = None) -> float:
+        """The number of atoms still false (an AND adds its parts, an OR takes its best); ``last_seen``
+        is not needed (a clause has no sizes to remember)."""
         return _unmet(nnf(self.clause), observation)
+
+
+def _size_term(seen: float, wanted: float) -> float:
+    """How many 25 % steps a size is from the one wanted."""
+    return abs(math.log((seen + 1) / (wanted + 1))) / _SIZE_STEP
 
 
 def _unmet(clause: Clause, observation: Observation) -> float:

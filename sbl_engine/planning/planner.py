@@ -237,10 +237,11 @@ def _successors(
 
 
 class _Target:
-    """The goal as the search sees it: reached optimistically, at a price, when uncertain features count."""
+    """The goal as the search sees it: reached optimistically, at a price, when uncertain features count;
+    estimated with the features out of view as they were at ``start``."""
 
-    def __init__(self, goal: Goal, matcher: SceneMatcher, cost: float) -> None:
-        self.goal, self.matcher, self.cost = goal, matcher, cost
+    def __init__(self, goal: Goal, matcher: SceneMatcher, cost: float, start: Observation) -> None:
+        self.goal, self.matcher, self.cost, self.start = goal, matcher, cost, start
         self.scene = goal.scene if isinstance(goal, GoalScene) else None
         self._judged: dict[tuple[Observation, frozenset[str]], tuple[bool, float]] = {}
 
@@ -254,7 +255,7 @@ class _Target:
             if self.goal.reached(seen, self.matcher):
                 judged = (True, self.cost * len(counted))
             else:
-                judged = (False, self.goal.estimate(seen))
+                judged = (False, self.goal.estimate(seen, self.start))
             self._judged[(node, counted)] = judged
         return judged
 
@@ -277,7 +278,7 @@ def search(
     gives the magnitudes when ``settings.magnitudes`` is ``"nearest"``.
     """
     index = _index(rules)
-    target = _Target(goal, matcher if matcher is not None else ToleranceMatcher(), settings.uncertainty_cost)
+    target = _Target(goal, matcher if matcher is not None else ToleranceMatcher(), settings.uncertainty_cost, start)
     if goal.reached(start, target.matcher):
         return SearchResult(Plan(()), 0)
     nearest = NearestInstances(experience) if settings.magnitudes == "nearest" else None
