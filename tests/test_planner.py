@@ -1,6 +1,7 @@
 """The planner (section VI.G): forecasts, goals, the search, and goals reached in the symbolic world."""
 
 import pytest
+from hypothesis import given, settings
 from processes import outputs_under_hash_seeds
 
 from sbl_engine.learner import (
@@ -29,6 +30,7 @@ from sbl_engine.planning import (
 )
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, ModelError, Not, Observation, Or, Prediction, Rule, WorldModel
+from sbl_rules.strategies import observations
 
 FAR = Observation({"RedWall": (3600, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
 NEARER = Observation({"RedWall": (4800, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
@@ -308,9 +310,18 @@ def test_a_wall_turned_out_of_view_is_estimated_as_far_as_it_was_seen():
     turned = Observation({"WhiteFloor": (40000, 160, 200)})
     assert scene.estimate(turned) < scene.estimate(start)
     assert scene.estimate(turned, start) == scene.estimate(start) + 1.0
-    unseen = Observation({"WhiteFloor": (40000, 160, 200)})
-    assert scene.estimate(turned, unseen) == scene.estimate(turned)
+    assert scene.estimate(turned, last_seen=turned) == scene.estimate(turned)
     assert GoalCondition(RED).estimate(turned, start) == GoalCondition(RED).estimate(turned) == 1
+
+
+@settings(max_examples=200, deadline=None)
+@given(observations(), observations(), observations())
+def test_what_the_start_saw_only_adds_to_the_estimate_of_what_is_out_of_view(node, start, scene):
+    """The start's view changes only the terms of scene features out of view, and never lowers them below 1."""
+    goal = GoalScene(scene)
+    assert goal.estimate(node, start) >= goal.estimate(node)
+    if not (scene.features.keys() - node.features.keys()) & start.features.keys():
+        assert goal.estimate(node, start) == goal.estimate(node)
 
 
 def _view(red, floor=40000):
