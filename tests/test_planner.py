@@ -492,6 +492,44 @@ def test_a_surprise_whose_outcome_was_not_expected_drops_the_plan():
     assert any(isinstance(e, Surprise) and e.rule_id == "1" for e in events)
 
 
+class Wedged:
+    """A red wall that grows by 1200 pixels a forward step; backing up does nothing (the robot is against the wall
+    behind it), and the range sensor always reads 50."""
+
+    actions = ("F", "B")
+
+    def __init__(self) -> None:
+        self.size = 3600
+
+    def observe(self) -> Observation:
+        return Observation({"RedWall": (self.size, 160, 70)}, {"Range": 50})
+
+    def perform(self, action: str) -> None:
+        if action == "F":
+            self.size += 1200
+
+
+def test_a_step_after_which_the_next_cannot_be_taken_is_not_planned_again_from_there():
+    """The plan backs up to bring the range under 30, where it knows how forward steps grow the wall. Backing up
+    changes nothing the scene matcher looks at, so the step's outcome counts as expected, but the next step's rule
+    no longer matches. Replanned from the same observation with the same rules, the same plan came back at every
+    action: the #6 target's seed 228 backed into a wall for 100 actions. Now the step is avoided from there, and
+    the search from the same observation finds no plan, so the agent explores."""
+    near_only = And(RED, Condition("Range", "<", 30))
+    forward = Rule("1", near_only, "F", Prediction("RedWall", ">"), before_past=FAR, after_past=NEARER)
+    back = Rule("2", RED, "B", Prediction("Range", "<", 30))
+    agent = Agent(Wedged(), model=WorldModel(actions=("F", "B"), rules=(forward, back)), seed=0)
+    events: list[object] = []
+    agent.subscribe(events.append)
+    agent.set_goal(Observation({"RedWall": (7200, 160, 70)}))
+    agent.run(2)
+    found = [e for e in events if isinstance(e, PlanFound)]
+    assert [(e.step, e.plan.actions) for e in found] == [(0, ("B", "F", "F", "F"))]
+    assert [(e.step, e.reason) for e in events if isinstance(e, PlanAbandoned)] == [(0, "conditions")]
+    assert [e.step for e in events if isinstance(e, PlanNotFound)] == [1]
+    assert [e.source for e in events if isinstance(e, ActionChosen)] == ["plan", "explore"]
+
+
 def test_a_goal_seen_without_a_plan_stays_the_goal_until_a_plan_reaches_it():
     world = SymbolicWorld(pose=(2, 3, 0))
     agent = Agent(world, seed=0, reach_by_plan=True)

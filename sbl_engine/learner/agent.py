@@ -16,7 +16,10 @@ Each :meth:`Agent.step` performs one action:
    goal stands. A step that diverged is remembered with the observation it was
    taken from, and the planner avoids it until the goal changes: abstract rules
    are never validated, so nothing else would stop the same hope being planned
-   again. After ``patience`` plans in a row were dropped or not found, the agent explores
+   again. So is a step whose outcome was the expected one but leaves the next step's
+   rules, which matched the forecast, unmatched: the plan is dropped there and then
+   (the search from the same observation would find it again). After ``patience``
+   plans in a row were dropped or not found, the agent explores
    for ``detour`` actions before it plans again, so that learning can mend the
    rules the plans relied on;
 6. when the goal is seen, it is reached and cleared.
@@ -496,14 +499,23 @@ class Agent:
             reason = "surprise"
         elif not expected:
             reason = "diverged"
-            if not self._probabilistic(done):
-                self._failed = [*self._failed[-(FAILED_TRANSITIONS - 1) :], (before, done.rules)]
+            self._avoid(before, done)
         elif not self._plan:
             reason = "finished"
+        elif not self._applies(self._plan[0], after):
+            reason = "conditions"
+            if self._applies(self._plan[0], done.expected):
+                self._avoid(before, done)
         if reason is not None:
             self._plan = []
             self._publish(events, PlanAbandoned(step, reason))
             self._setback()
+
+    def _avoid(self, before: Observation, done: PlanStep) -> None:
+        """Remember the step taken from ``before`` as one that did not lead where its plan needed, unless it
+        relied on a probabilistic rule."""
+        if not self._probabilistic(done):
+            self._failed = [*self._failed[-(FAILED_TRANSITIONS - 1) :], (before, done.rules)]
 
     def _probabilistic(self, done: PlanStep) -> bool:
         """Whether the step relied on a probabilistic rule: another of its branches may have
