@@ -502,7 +502,7 @@ class Agent:
             self._avoid(before, done)
         elif not self._plan:
             reason = "finished"
-        elif not self._applies(self._plan[0], after):
+        elif self._known(self._plan[0]) and not self._applies(self._plan[0], after):
             reason = "conditions"
             if self._applies(self._plan[0], done.expected):
                 self._avoid(before, done)
@@ -510,6 +510,11 @@ class Agent:
             self._plan = []
             self._publish(events, PlanAbandoned(step, reason))
             self._setback()
+
+    def _known(self, plan_step: PlanStep) -> bool:
+        """Whether every rule ``plan_step`` relies on is still in memory (a forgotten one drops the plan as
+        ``forgotten``)."""
+        return all(self._memory.get(rule_id) is not None for rule_id in plan_step.rules)
 
     def _avoid(self, before: Observation, done: PlanStep) -> None:
         """Remember the step taken from ``before`` as one that did not lead where its plan needed, unless it
