@@ -13,6 +13,7 @@ from sbl_engine.learner import (
     PlanAbandoned,
     PlanFound,
     PlanNotFound,
+    RuleSplit,
     Surprise,
 )
 from sbl_engine.planning import (
@@ -528,6 +529,28 @@ def test_a_step_after_which_the_next_cannot_be_taken_is_not_planned_again_from_t
     assert [(e.step, e.reason) for e in events if isinstance(e, PlanAbandoned)] == [(0, "conditions")]
     assert [e.step for e in events if isinstance(e, PlanNotFound)] == [1]
     assert [e.source for e in events if isinstance(e, ActionChosen)] == ["plan", "explore"]
+
+
+def test_a_plan_whose_next_rules_learning_changed_is_dropped_but_its_step_not_avoided():
+    """The range never drops as rule 3 says: its surprise splits it at the first step, and the split rule no longer
+    matches even the next step's forecast. The step is not to blame; the plan is replanned on the complement."""
+    near = Observation({"RedWall": (4800, 160, 70)}, {"Range": 20})
+    rules = (
+        Rule("1", RED, "F", Prediction("RedWall", ">"), before_past=FAR, after_past=near),
+        Rule("3", RED, "F", Prediction("Range", "<"), before_past=FAR, after_past=near),
+    )
+    agent = Agent(Wedged(), model=WorldModel(actions=("F", "B"), rules=rules), seed=0, reach_by_plan=True)
+    events: list[object] = []
+    agent.subscribe(events.append)
+    agent.set_goal(Observation({"RedWall": (7200, 160, 70)}))
+    agent.step()
+    assert [e.reason for e in events if isinstance(e, PlanAbandoned)] == ["conditions"]
+    assert any(isinstance(e, RuleSplit) and e.rule.id == "3" for e in events)
+    assert agent.state().failed_transitions == ()
+    agent.run(3, until_goal=True)
+    found = [e.plan.steps[0].rules for e in events if isinstance(e, PlanFound)]
+    assert found[0] == ("1", "3") and "3" not in found[1]
+    assert [e.by_plan for e in events if isinstance(e, GoalReached)] == [True]
 
 
 def test_a_goal_seen_without_a_plan_stays_the_goal_until_a_plan_reaches_it():
