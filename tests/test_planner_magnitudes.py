@@ -1,11 +1,21 @@
-"""Forecast magnitudes from the remembered instance most like the state (``PlannerSettings(magnitudes="nearest")``)."""
+"""Forecast magnitudes from the remembered instance most like the state (``PlannerSettings(magnitudes="nearest")``),
+or most like each feature in it (``magnitudes="feature"``)."""
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sbl_engine.planning import GoalScene, PlannerSettings, ToleranceMatcher, search
-from sbl_engine.planning.magnitudes import FEATURE_MISMATCH, NearestInstances, carry, distance, within_readings
+from sbl_engine.planning.magnitudes import (
+    FEATURE_MISMATCH,
+    NearestInstances,
+    carry,
+    carry_each,
+    distance,
+    state_distance,
+    within_readings,
+)
+from sbl_engine.planning.prediction import Forecaster
 from sbl_rules import Condition, Observation, Prediction, Rule
 from sbl_rules.strategies import observations
 
@@ -83,10 +93,10 @@ def test_nearest_without_experience_forecasts_as_last():
     start = Observation({"Red": (9000, 100, 60), "Floor": (3000, 160, 200)})
     goal = GoalScene(Observation({"Red": (10200, 100, 60), "Floor": (3000, 160, 200)}))
     plans = [search([GROW], start, goal, ("FORWARD",), settings=PlannerSettings(magnitudes=m)).plan for m in MAGS]
-    assert plans[0] == plans[1] and plans[0] is not None
+    assert plans[0] is not None and plans.count(plans[0]) == len(MAGS)
 
 
-MAGS = ("last", "nearest")
+MAGS = ("last", "nearest", "feature")
 
 
 @given(st.text(min_size=1, max_size=8).filter(lambda text: text not in MAGS))
@@ -135,3 +145,113 @@ def test_backing_away_from_a_wall_is_forecast_to_read_no_more_than_the_sensor_ev
         experience=[(near, "BACKWARD", away)],
     )
     assert result.plan is not None and result.plan.actions == ("BACKWARD",)
+
+
+# A robot that drove at one wall at a time remembers no step towards a corner: the instance most like the
+# corner's view has one of its two walls, and the other's change must come from an instance that saw it.
+CORNER = Observation({"Floor": (44000, 160, 170), "Blue": (16000, 80, 50), "Red": (16000, 240, 50)})
+AT_BLUE = Observation({"Floor": (44000, 160, 170), "Blue": (30000, 160, 50)})
+AT_BLUE_AFTER = Observation({"Floor": (43000, 160, 171), "Blue": (32000, 160, 51)})
+AT_RED = Observation({"Floor": (20000, 160, 200), "Red": (15000, 230, 50), "Green": (9000, 60, 60)})
+AT_RED_AFTER = Observation({"Floor": (16000, 160, 205), "Red": (18000, 232, 54), "Green": (9500, 58, 60)})
+WALLS = [(AT_RED, "FORWARD", AT_RED_AFTER), (AT_BLUE, "FORWARD", AT_BLUE_AFTER)]
+BLUE_GROWS = Rule(
+    "1",
+    Condition("Blue", "%"),
+    "FORWARD",
+    Prediction("Blue", ">"),
+    before_past=AT_BLUE,
+    after_past=AT_BLUE_AFTER,
+)
+
+
+def _forecast(start, rules, experience, by_feature):
+    forecaster = Forecaster(nearest=NearestInstances(experience), combinations=1, by_feature=by_feature)
+    return forecaster.outcomes(start, rules, (), "FORWARD")[0][1]
+
+
+def test_each_feature_is_carried_as_it_moved_where_it_looked_most_alike():
+    """The instance most like the corner never saw Red: by the whole state Red stays as it is; by feature
+    it grows by the ratio it grew where it looked most like it does in the corner."""
+    assert NearestInstances(WALLS).nearest("FORWARD", CORNER)[1] == (AT_BLUE, AT_BLUE_AFTER)
+    assert _forecast(CORNER, [BLUE_GROWS], WALLS, by_feature=False).feature("Red") == (16000, 240, 50)
+    red = _forecast(CORNER, [BLUE_GROWS], WALLS, by_feature=True).feature("Red")
+    assert red == (round(16000 * 18001 / 15001), 242, 54)
+
+
+def test_a_feature_named_by_a_prediction_takes_its_step_from_its_own_nearest_instance():
+    """Blue far to the left of the image, small: its nearest instance is a small blue wall growing
+    by 900, not the large centred one growing by 2,000 (the instance most like the whole state)."""
+    small = Observation(
+        {"Floor": (20000, 160, 200), "Blue": (15000, 90, 50), "Green": (900, 200, 60), "Yellow": (300, 10, 60)}
+    )
+    small_after = Observation({"Floor": (19000, 160, 200), "Blue": (15900, 88, 50), "Yellow": (400, 10, 60)})
+    experience = [(small, "FORWARD", small_after), *WALLS]
+    assert NearestInstances(experience).nearest("FORWARD", CORNER)[1] == (AT_BLUE, AT_BLUE_AFTER)
+    assert _forecast(CORNER, [BLUE_GROWS], experience, by_feature=False).feature("Blue").size == 18000
+    assert _forecast(CORNER, [BLUE_GROWS], experience, by_feature=True).feature("Blue").size == 16900
+
+
+def test_a_feature_whose_nearest_instance_broke_the_prediction_takes_the_step_of_the_whole_state():
+    """Where Blue looked most alike it shrank (the robot was stopped by a wall); the rule says it grows,
+    so its step is that of the instance most like the whole state, which grew it by 2,000."""
+    stopped = Observation({"Blue": (16100, 80, 50)})
+    stopped_after = Observation({"Blue": (15000, 80, 50)})
+    experience = [(stopped, "FORWARD", stopped_after), *WALLS]
+    assert NearestInstances(experience).nearest_for("FORWARD", "Blue", CORNER)[1] == (stopped, stopped_after)
+    assert _forecast(CORNER, [BLUE_GROWS], experience, by_feature=True).feature("Blue").size == 18000
+
+
+@pytest.mark.parametrize(("magnitudes", "length"), [("nearest", None), ("feature", 2)])
+def test_a_corner_is_approached_though_no_step_towards_one_was_remembered(magnitudes, length):
+    """The scene is both walls larger: by the whole state only Blue grows and the scene is out of reach;
+    by feature Red grows too, and two steps reach it."""
+    goal = GoalScene(Observation({"Floor": (42000, 160, 172), "Blue": (20000, 80, 52), "Red": (22800, 244, 58)}))
+    result = search(
+        [BLUE_GROWS],
+        CORNER,
+        goal,
+        ("FORWARD",),
+        matcher=ToleranceMatcher(size=0.05, position=10),
+        settings=PlannerSettings(magnitudes=magnitudes, max_length=8),
+        experience=WALLS,
+    )
+    assert (None if result.plan is None else len(result.plan)) == length
+
+
+def test_without_experience_of_a_name_carry_each_leaves_it():
+    features = {"Red": [2000, 100, 60], "Blue": [500, 10, 10]}
+    sensors = {"Range": 40}
+    carry_each(FAR, features, sensors, lambda name: (NEAR, NEAR_AFTER) if name == "Floor" else None, frozenset())
+    assert features == {"Red": [2000, 100, 60], "Blue": [500, 10, 10]} and sensors == {"Range": 40}
+    features = {"Red": [2000, 100, 60], "Floor": [9000, 150, 200]}
+    carry_each(FAR, features, {}, lambda name: (NEAR, NEAR_AFTER) if name == "Floor" else None, frozenset())
+    assert features == {"Red": [2000, 100, 60], "Floor": [round(9000 * 1001 / 3001), 160, 200]}
+
+
+_NAMES = st.sampled_from(["Red", "Blue", "Range"])
+_EXPERIENCE = st.lists(st.tuples(observations(), st.sampled_from(["F", "B"]), observations()), min_size=0, max_size=8)
+
+
+@given(_EXPERIENCE, observations(), _NAMES)
+@settings(max_examples=200, deadline=None)
+def test_a_feature_s_nearest_instance_is_the_latest_of_those_that_saw_it_most_alike(experience, state, name):
+    """``nearest_for`` against a brute force: among the action's instances that saw the name before and
+    after, the least unlike its state before, the latest of equals; none when the state lacks the name."""
+    memory = NearestInstances(experience)
+    instances = [(before, after) for before, action, after in experience if action == "F"]
+    found = memory.nearest_for("F", name, state)
+    seen = state.feature(name)
+    reading = state.sensor(name)
+    candidates = []
+    for index, (before, after) in enumerate(instances):
+        if seen is not None and before.feature(name) is not None and after.feature(name) is not None:
+            candidates.append((state_distance(seen, before.feature(name)), -index))
+        elif seen is None and before.sensor(name) is not None and after.sensor(name) is not None:
+            candidates.append((abs(reading - before.sensor(name)) / 50.0, -index) if reading is not None else None)
+    candidates = [candidate for candidate in candidates if candidate is not None]
+    if (seen is None and reading is None) or not candidates:
+        assert found is None
+        return
+    index = -min(candidates)[1]
+    assert found is not None and found[0] == index and found[1] == instances[index]

@@ -106,9 +106,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument(
         "--magnitudes",
         choices=MAGNITUDES,
-        default="nearest",
-        help="where the planner's forecasts take magnitudes from: the remembered instance most like "
-        "the state (default) or each rule's last success (the paper's record)",
+        default="feature",
+        help="where the planner's forecasts take magnitudes from: for each feature, the remembered instance "
+        "in which it looked most like it does now (feature, the default); the remembered instance most like "
+        "the whole state (nearest); or each rule's last success (last, the paper's record)",
     )
     parser.add_argument(
         "--combinations",

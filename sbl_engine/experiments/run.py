@@ -128,10 +128,11 @@ def _without_range(observation: Observation) -> Observation:
 
 Robot = RobotEnvironment | VisionOnly
 
-ROBOT_PLANNER = PlannerSettings(magnitudes="nearest", combinations=1)
-"""The planner of robot runs: the engine's bounds, magnitudes from the nearest remembered instance
-(``docs/algorithm.md``, *Magnitudes from the nearest remembered instance*), and each action forecast
-as its rules last came true (*Disjunctions*)."""
+ROBOT_PLANNER = PlannerSettings(magnitudes="feature", combinations=1)
+"""The planner of robot runs: the engine's bounds, each feature's magnitudes from the remembered instance
+in which it looked most like it does (``docs/algorithm.md``, *Magnitudes from the nearest remembered
+instance* and *Each feature's own nearest instance*), and each action forecast as its rules last came
+true (*Disjunctions*)."""
 
 
 def environment_for(world: str, chosen: Preset, seed: int) -> Robot:

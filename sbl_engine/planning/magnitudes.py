@@ -17,7 +17,16 @@ when the rule's way of coming true held on it, and moves every attribute that
 no applied prediction names as it moved in that instance (:func:`carry`). The
 rules still decide what happens — which features appear, vanish, grow or move
 and whether the action is known at all; the instance only says how much.
-``docs/algorithm.md`` (*VI.G Forecast magnitudes*) gives the reasons.
+
+One instance need not hold every feature of the state: a robot that drove at
+one wall at a time remembers no step towards a corner, and the nearest
+instance then has one of the corner's two walls, which the forecast leaves as
+it is. :meth:`NearestInstances.nearest_for` finds, for one feature (or sensor),
+the remembered instance of the action in which it was in view before and after
+and looked most like it does in the state (:func:`state_distance`); with
+``PlannerSettings(magnitudes="feature")`` each feature's change comes from its
+own such instance (:func:`carry_each`). ``docs/algorithm.md`` (*VI.G Planning*)
+gives the reasons.
 
 >>> from sbl_rules import Observation
 >>> far = Observation({"Red": (1000, 100, 60)}), Observation({"Red": (1400, 100, 60)})
@@ -25,16 +34,27 @@ and whether the action is known at all; the instance only says how much.
 >>> memory = NearestInstances([(far[0], "FORWARD", far[1]), (near[0], "FORWARD", near[1])])
 >>> memory.nearest("FORWARD", Observation({"Red": (8000, 110, 60)}))[1] == near
 True
+>>> memory.nearest_for("FORWARD", "Red", Observation({"Red": (1100, 90, 60), "Blue": (900, 250, 60)}))[1] == far
+True
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Iterable, Mapping
+from collections.abc import Callable, Collection, Iterable, Mapping
 
-from sbl_rules import Observation
+from sbl_rules import FeatureState, Observation
 
-__all__ = ["FEATURE_MISMATCH", "NearestInstances", "carry", "distance", "within_readings"]
+__all__ = [
+    "FEATURE_MISMATCH",
+    "InstanceFor",
+    "NearestInstances",
+    "carry",
+    "carry_each",
+    "distance",
+    "state_distance",
+    "within_readings",
+]
 
 _POSITION_SCALE = 80.0
 _SENSOR_SCALE = 50.0
@@ -42,6 +62,8 @@ FEATURE_MISMATCH = 2.0
 """What a feature present in one observation and not the other adds to their :func:`distance`."""
 
 Instance = tuple[Observation, Observation]
+InstanceFor = Callable[[str], "Instance | None"]
+"""The instance a name's change is carried from (``None``: none; the name keeps what the predictions made of it)."""
 
 
 def distance(first: Observation, second: Observation, bound: float = math.inf) -> float:
@@ -60,13 +82,20 @@ def distance(first: Observation, second: Observation, bound: float = math.inf) -
         if other is None:
             total += FEATURE_MISMATCH
             continue
-        total += abs(math.log((state.size + 1) / (other.size + 1)))
-        total += (abs(state.x - other.x) + abs(state.y - other.y)) / _POSITION_SCALE
+        total += state_distance(state, other)
     total += FEATURE_MISMATCH * sum(1 for name in second.features if name not in first.features)
     for name, reading in first.sensors.items():
         other_reading = second.sensor(name)
         total += FEATURE_MISMATCH if other_reading is None else abs(reading - other_reading) / _SENSOR_SCALE
     return total
+
+
+def state_distance(state: FeatureState, other: FeatureState) -> float:
+    """How unlike two states of a feature are: the size's log ratio plus the centroid's offset in 80-pixel steps."""
+    return (
+        abs(math.log((state.size + 1) / (other.size + 1)))
+        + (abs(state.x - other.x) + abs(state.y - other.y)) / _POSITION_SCALE
+    )
 
 
 class NearestInstances:
@@ -86,6 +115,15 @@ class NearestInstances:
                     low, high = self.readings.get(name, (reading, reading))
                     self.readings[name] = (min(low, reading), max(high, reading))
         self._found: dict[tuple[str, Observation], tuple[int, Instance] | None] = {}
+        self._with: dict[tuple[str, str, bool], list[tuple[int, Instance]]] = {}
+        """The instances of an action that saw a name before and after: (action, name, is a sensor)."""
+        for action, instances in self._by_action.items():
+            for index, (before, after) in enumerate(instances):
+                for name in sorted(before.features.keys() & after.features.keys()):
+                    self._with.setdefault((action, name, False), []).append((index, (before, after)))
+                for name in sorted(before.sensors.keys() & after.sensors.keys()):
+                    self._with.setdefault((action, name, True), []).append((index, (before, after)))
+        self._found_for: dict[tuple[str, str, FeatureState | float], tuple[int, Instance] | None] = {}
 
     def __len__(self) -> int:
         return sum(len(instances) for instances in self._by_action.values())
@@ -104,6 +142,30 @@ class NearestInstances:
             if gap < best_distance:
                 best, best_distance = (index, instances[index]), gap
         self._found[key] = best
+        return best
+
+    def nearest_for(self, action: str, name: str, observation: Observation) -> tuple[int, Instance] | None:
+        """The instance of ``action`` in which ``name`` was in view (or read) before and after, and whose
+        "before" saw it most like ``observation`` does (:func:`state_distance`; a reading by its difference
+        in 50 counts), with its index among that action's instances; ``None`` when ``observation`` lacks
+        ``name`` or no such instance is remembered. Ties go to the most recent instance."""
+        state = observation.feature(name)
+        seen: FeatureState | float | None = state if state is not None else observation.sensor(name)
+        if seen is None:
+            return None
+        key = (action, name, seen)
+        if key in self._found_for:
+            return self._found_for[key]
+        best: tuple[int, Instance] | None = None
+        best_distance = math.inf
+        for index, instance in reversed(self._with.get((action, name, state is None), ())):
+            if isinstance(seen, FeatureState):
+                gap = state_distance(seen, instance[0].features[name])
+            else:
+                gap = abs(seen - instance[0].sensors[name]) / _SENSOR_SCALE
+            if gap < best_distance:
+                best, best_distance = (index, instance), gap
+        self._found_for[key] = best
         return best
 
 
@@ -131,10 +193,19 @@ def carry(
     Only features present in ``current``, in the forecast and in both of the instance's
     observations move; the others keep what the predictions made of them.
     """
-    before, after = instance
+    carry_each(current, features, sensors, lambda name: instance, named)
+
+
+def carry_each(
+    current: Observation, features: dict, sensors: dict, instance_for: InstanceFor, named: Collection[tuple[str, int]]
+) -> None:
+    """:func:`carry`, each name moved as it moved in its own instance (``instance_for(name)``)."""
     for name, state in features.items():
         seen = current.feature(name)
-        was, became = before.feature(name), after.feature(name)
+        chosen = instance_for(name) if seen is not None else None
+        if chosen is None:
+            continue
+        was, became = chosen[0].feature(name), chosen[1].feature(name)
         if seen is None or was is None or became is None:
             continue
         if (name, 0) not in named:
@@ -143,7 +214,10 @@ def carry(
             if (name, index) not in named:
                 state[index] = seen[index] + (became[index] - was[index])
     for name in list(sensors):
-        seen_reading, was_reading, became_reading = current.sensor(name), before.sensor(name), after.sensor(name)
+        chosen = instance_for(name)
+        if chosen is None:
+            continue
+        seen_reading, was_reading, became_reading = current.sensor(name), chosen[0].sensor(name), chosen[1].sensor(name)
         if seen_reading is None or was_reading is None or became_reading is None:
             continue
         if (name, 0) not in named:

@@ -102,9 +102,11 @@ class PlannerSettings:
             to match a goal scene.
         magnitudes: where a forecast's magnitudes come from: ``"last"``, each rule's last
             successful instance (the paper's record; every attribute no prediction names
-            stays as it was), or ``"nearest"``, the remembered instance of the action most
+            stays as it was); ``"nearest"``, the remembered instance of the action most
             like the state, when the search is given the learner's experience
-            (:mod:`.magnitudes`).
+            (:mod:`.magnitudes`); or ``"feature"``, for each feature the remembered instance
+            of the action in which it looked most like it does in the state (the nearest
+            instance where none saw it, or where a prediction about it did not hold).
         reliability_cost: what a step pays for each rule it relies on, times the rule's doubt
             ``1 - reliability`` (its Laplace-smoothed failure rate, issue 9's success rates); 0
             (default) plans as the paper does, every rule trusted alike.
@@ -129,7 +131,7 @@ class PlannerSettings:
             raise ValueError(f"unknown magnitudes {self.magnitudes!r}: expected one of {list(MAGNITUDES)}")
 
 
-MAGNITUDES = ("last", "nearest")
+MAGNITUDES = ("last", "nearest", "feature")
 """Where the planner's forecasts take their magnitudes from (:attr:`PlannerSettings.magnitudes`)."""
 
 DEFAULT_SETTINGS = PlannerSettings()
@@ -275,14 +277,19 @@ def search(
 
     ``avoid`` lists transitions known to fail: a step whose rules are those ids
     is not taken from that observation. ``experience`` (before, action, after)
-    gives the magnitudes when ``settings.magnitudes`` is ``"nearest"``.
+    gives the magnitudes when ``settings.magnitudes`` is ``"nearest"`` or ``"feature"``.
     """
     index = _index(rules)
     target = _Target(goal, matcher if matcher is not None else ToleranceMatcher(), settings.uncertainty_cost, start)
     if goal.reached(start, target.matcher):
         return SearchResult(Plan(()), 0)
-    nearest = NearestInstances(experience) if settings.magnitudes == "nearest" else None
-    forecaster = Forecaster(_Instances(index), nearest if nearest else None, settings.combinations)
+    nearest = NearestInstances(experience) if settings.magnitudes != "last" else None
+    forecaster = Forecaster(
+        _Instances(index),
+        nearest if nearest else None,
+        settings.combinations,
+        by_feature=settings.magnitudes == "feature",
+    )
     root: _Key = (start, frozenset(), frozenset())
     best: dict[_Key, int] = {root: 0}
     parent: dict[_Key, tuple[_Key, PlanStep]] = {}

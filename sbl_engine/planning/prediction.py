@@ -59,7 +59,7 @@ from sbl_rules.ast import Value
 from sbl_rules.ops import Op
 from sbl_rules.walkers import nnf
 
-from .magnitudes import NearestInstances, carry, within_readings
+from .magnitudes import NearestInstances, carry, carry_each, within_readings
 
 __all__ = [
     "MAX_ALTERNATIVES",
@@ -182,7 +182,10 @@ Outcome = tuple[tuple[Rule, ...], Observation, frozenset[str]]
 class Forecaster:
     """Forecasts for one search: each rule's instance and ways of coming true are worked out once.
 
-    The rules must not change while a forecaster is in use.
+    With remembered instances (``nearest``), a forecast's magnitudes come from the instance of the
+    action most like the state, or with ``by_feature`` each feature's from the instance in which it
+    looked most like it does in the state (:meth:`~.magnitudes.NearestInstances.nearest_for`). The
+    rules must not change while a forecaster is in use.
     """
 
     def __init__(
@@ -190,11 +193,15 @@ class Forecaster:
         instance_of: InstanceOf = own_instance,
         nearest: NearestInstances | None = None,
         combinations: int = MAX_COMBINATIONS,
+        *,
+        by_feature: bool = False,
     ) -> None:
         self._instance_of = instance_of
         self._nearest = nearest
         self._most = combinations
+        self._by_feature = by_feature
         self._near_effects: dict[tuple[str, int, int], list[_Effect]] = {}
+        self._atom_effects: dict[tuple[str, int, int, int], _Effect] = {}
         self._named: dict[tuple[str, int], frozenset[tuple[str, int]]] = {}
         self._plans: dict[str, tuple[Instance | None, list[list[Prediction]], frozenset[str]]] = {}
         self._effects: dict[str, list[list[_Effect]]] = {}
@@ -252,7 +259,7 @@ class Forecaster:
         results: list[Outcome] = []
         seen: set[tuple[Observation, frozenset[str]]] = set()
         near = self._nearest.nearest(action, observation) if self._nearest is not None and action else None
-        bases = self._combinations(observation, concrete, near) if concrete else [({}, {}, set(), {})]
+        bases = self._combinations(observation, concrete, near, action) if concrete else [({}, {}, set(), {})]
         for features, sensors, appeared, doubts in bases:
             if concrete:
                 predicted = self._observation(features, sensors)
@@ -301,8 +308,52 @@ class Forecaster:
             self._named[key] = found
         return found
 
+    def _feature_effects(
+        self, rule: Rule, way: int, observation: Observation, action: str, near: tuple[int, Instance] | None
+    ) -> list[_Effect]:
+        """The effects of ``rule``'s way ``way``; by feature (``by_feature``), each atom's magnitudes from the
+        remembered instance in which its feature looked most like it does in ``observation``, when the atom
+        held on it, else as :meth:`_effects_for` takes them."""
+        effects = self._effects_for(rule, way, near)
+        nearest = self._nearest
+        if not self._by_feature or nearest is None or not effects:
+            return effects
+        atoms, checks = self._plan(rule)[1][way], self._checks[rule.id][way]
+        chosen = []
+        for position, (atom, check, fallback) in enumerate(zip(atoms, checks, effects, strict=True)):
+            found = nearest.nearest_for(action, atom.feature, observation)
+            if found is None or not check(*found[1]):
+                chosen.append(fallback)
+                continue
+            key = (rule.id, way, position, found[0])
+            effect = self._atom_effects.get(key)
+            if effect is None:
+                effect = self._atom_effects[key] = _effect(atom, found[1])
+            chosen.append(effect)
+        return chosen
+
+    def _carry(
+        self, observation: Observation, features: dict, sensors: dict, action: str, near: Instance, named: frozenset
+    ) -> None:
+        """Move what no applied prediction names (:func:`~.magnitudes.carry`): as it moved in ``near``, or by
+        feature (``by_feature``) as it moved in its own nearest instance."""
+        nearest = self._nearest
+        if not self._by_feature or nearest is None:
+            carry(observation, features, sensors, near, named)
+            return
+
+        def instance_for(name: str) -> Instance | None:
+            found = nearest.nearest_for(action, name, observation)
+            return None if found is None else found[1]
+
+        carry_each(observation, features, sensors, instance_for, named)
+
     def _combinations(
-        self, observation: Observation, rules: Sequence[Rule], near: tuple[int, Instance] | None = None
+        self,
+        observation: Observation,
+        rules: Sequence[Rule],
+        near: tuple[int, Instance] | None = None,
+        action: str = "",
     ) -> list[tuple[dict, dict, set, dict]]:
         sizes = [len(self._way_effects(rule)) or 1 for rule in rules]
         bases = []
@@ -311,13 +362,13 @@ class Forecaster:
             features = {name: list(state) for name, state in observation.features.items()}
             sensors, appeared = dict(observation.sensors), set[str]()
             for rule, index in zip(rules, pick, strict=True):
-                for effect in self._effects_for(rule, index, near):
+                for effect in self._feature_effects(rule, index, observation, action, near):
                     effect(observation, features, sensors, appeared)
             if near is not None:
                 named = frozenset().union(
                     *(self._named_by(rule, index) for rule, index in zip(rules, pick, strict=True))
                 )
-                carry(observation, features, sensors, near[1], named)
+                self._carry(observation, features, sensors, action, near[1], named)
             if self._nearest is not None:
                 within_readings(sensors, self._nearest.readings)
             predicted = self._observation(features, sensors)
