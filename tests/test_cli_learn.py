@@ -134,5 +134,6 @@ def test_combinations_defaults_to_the_robots_planner():
     parser = argparse.ArgumentParser()
     register(parser.add_subparsers())
     assert robot_planner(parser.parse_args(["learn"])) == ROBOT_PLANNER and ROBOT_PLANNER.combinations == 1
+    assert ROBOT_PLANNER.magnitudes == "feature"
     chosen = robot_planner(parser.parse_args(["learn", "--combinations", "3", "--magnitudes", "last"]))
     assert (chosen.combinations, chosen.magnitudes) == (3, "last")
