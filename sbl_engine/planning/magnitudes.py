@@ -203,10 +203,10 @@ def carry_each(
     for name, state in features.items():
         seen = current.feature(name)
         chosen = instance_for(name) if seen is not None else None
-        if chosen is None:
+        if seen is None or chosen is None:
             continue
         was, became = chosen[0].feature(name), chosen[1].feature(name)
-        if seen is None or was is None or became is None:
+        if was is None or became is None:
             continue
         if (name, 0) not in named:
             state[0] = max(0, round(seen.size * (became.size + 1) / (was.size + 1)))
