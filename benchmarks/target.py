@@ -15,10 +15,18 @@ Usage::
 
     python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
         [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
+        [--at-least INCHES]
 
 ``--json`` prints one JSON object (the arguments, every run and the summary) instead of the
 table; ``--save FILE`` also writes it (atomically). Progress goes to standard error. The table
 depends only on the arguments; the JSON's ``seconds`` are wall-clock time.
+
+``--at-least INCHES`` runs only the seeds whose robot is at least that far from the goal scene's
+pose when the goal is given, found by running each seed up to the goal's assignment first
+(:func:`screen`). The runs that fail start far, so two codes compared on the far seeds alone
+differ where they can; the planner plays no part before the goal is given, so the screen keeps the
+same seeds for any two planners. A screened report is a stratum, not the target: its "9 of any
+10" is not judged.
 """
 
 from __future__ import annotations
@@ -36,7 +44,7 @@ import sys  # noqa: E402
 from bisect import bisect_right  # noqa: E402
 from collections.abc import Callable, Iterable, Sequence  # noqa: E402
 from concurrent.futures import Executor  # noqa: E402
-from dataclasses import asdict, dataclass  # noqa: E402
+from dataclasses import asdict, dataclass, replace  # noqa: E402
 from itertools import pairwise  # noqa: E402
 from pathlib import Path  # noqa: E402
 from typing import Any  # noqa: E402
@@ -112,6 +120,23 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
     goal = load_world(target.world).goals[target.goal_scene]
     distance = round(math.hypot(where[0][0] - goal.x, where[0][1] - goal.y), 1) if where else None
     return {**result.summary(), "distance_at_goal": distance}
+
+
+def distance_at_assignment(task: tuple[Target, int]) -> float | None:
+    """How far from the goal scene's pose (inches) the seed's robot is when the goal is given: the run
+    up to the assignment only (``None`` when the run ends before)."""
+    target, seed = task
+    return run_seed((replace(target, max_actions=min(target.goal_after, target.max_actions)), seed))["distance_at_goal"]
+
+
+def screen(target: Target, seeds: Sequence[int], inches: float, executor: Executor | None = None) -> list[int]:
+    """The seeds of ``seeds`` (in order) whose robot is at least ``inches`` from the goal scene's pose when
+    the goal is given (:func:`distance_at_assignment`)."""
+    tasks = [(target, seed) for seed in seeds]
+    distances = map(distance_at_assignment, tasks) if executor is None else executor.map(distance_at_assignment, tasks)
+    return [
+        seed for seed, distance in zip(seeds, distances, strict=True) if distance is not None and distance >= inches
+    ]
 
 
 def band(distance: float | None) -> str:
@@ -206,8 +231,9 @@ def summarise(results: Sequence[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
-def markdown(results: Sequence[dict[str, Any]], target: Target) -> str:
-    """The table of ``docs/experiments.md`` (*The end-to-end target*) and the summary below it."""
+def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[str, Any] | None = None) -> str:
+    """The table of ``docs/experiments.md`` (*The end-to-end target*) and the summary below it; ``screened``
+    (a report's ``screen``) says which seeds were kept, and a screened table is not judged."""
     lines = [
         f"`sbl learn --world {target.world} --preset {target.preset} --goal-scene {target.goal_scene} "
         f"--goal-after {target.goal_after} --max-actions {target.max_actions}`: the action a plan reached the "
@@ -224,6 +250,19 @@ def markdown(results: Sequence[dict[str, Any]], target: Target) -> str:
         lines.append(f"| {first}-{first + ROW - 1} | " + " | ".join(values) + f" | **{count} / {len(row)}** |")
     figures = summarise(results)
     window = figures["worst_window"]
+    if screened is not None:
+        lines += [
+            "",
+            f"Only the {screened['kept']} of {screened['seeds']} seeds whose robot was at least "
+            f"{screened['at_least']:g} inches from the goal's pose when the goal was given.",
+        ]
+    verdict = (
+        "9 of any 10: not judged on a screened set."
+        if screened is not None
+        else {True: "9 of any 10: met.", False: "9 of any 10: not met.", None: "9 of any 10: fewer than ten seeds."}[
+            figures["met"]
+        ]
+    )
     lines += [
         "",
         f"By plan: {figures['by_plan']} of {figures['runs']}; "
@@ -234,9 +273,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target) -> str:
             else "no ten consecutive seeds; "
         )
         + f"median actions to the goal: {figures['median_actions']}; "
-        + {True: "9 of any 10: met.", False: "9 of any 10: not met.", None: "9 of any 10: fewer than ten seeds."}[
-            figures["met"]
-        ],
+        + verdict,
         "",
         "By distance from the goal's pose when the goal was given: "
         + "; ".join(f"{row['band']}: {row['by_plan']} of {row['runs']}" for row in figures["by_distance"])
@@ -261,15 +298,23 @@ def seed_range(text: str) -> list[int]:
     return list(range(first, last + 1))
 
 
-def report(target: Target, seeds: Iterable[int], workers: int) -> dict[str, Any]:
-    """Run the seeds (in ``workers`` processes when more than one) and gather the JSON report."""
+def report(target: Target, seeds: Iterable[int], workers: int, at_least: float | None = None) -> dict[str, Any]:
+    """Run the seeds (in ``workers`` processes when more than one) and gather the JSON report; with
+    ``at_least``, only those :func:`screen` keeps, and the report's ``screen`` says how many of how many."""
     chosen = list(seeds)
     if workers == 1:
-        done = runs(target, chosen)
+        kept = chosen if at_least is None else screen(target, chosen, at_least)
+        done = runs(target, kept)
     else:
         with process_executor(workers) as pool:
-            done = runs(target, chosen, pool)
-    return {"target": asdict(target), "runs": done, "summary": summarise(done)}
+            kept = chosen if at_least is None else screen(target, chosen, at_least, pool)
+            done = runs(target, kept, pool)
+    summary = summarise(done)
+    data: dict[str, Any] = {"target": asdict(target), "runs": done, "summary": summary}
+    if at_least is not None:
+        summary["met"] = None
+        data["screen"] = {"at_least": at_least, "seeds": len(chosen), "kept": len(kept)}
+    return data
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -284,18 +329,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--max-actions", type=int, default=DEFAULT.max_actions)
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
+    parser.add_argument(
+        "--at-least",
+        type=float,
+        metavar="INCHES",
+        help="only the seeds whose robot is at least INCHES from the goal's pose when the goal is given",
+    )
     args = parser.parse_args(argv)
     if args.workers < 1 or args.goal_after < 0 or args.max_actions < 0:
         parser.error("--workers must be at least 1, --goal-after and --max-actions not negative")
+    if args.at_least is not None and not args.at_least >= 0:
+        parser.error(f"--at-least must be a distance of 0 inches or more, not {args.at_least}")
     target = Target(args.world, args.preset, args.goal_scene, args.goal_after, args.max_actions)
     try:
-        data = report(target, args.seeds, args.workers)
+        data = report(target, args.seeds, args.workers, args.at_least)
     except SblError as error:
         parser.exit(2, f"{parser.prog}: error: {error}\n")
     text = json.dumps(data, indent=2) + "\n"
     if args.save is not None:
         atomic_write(args.save, text)
-    sys.stdout.write(text if args.json else markdown(data["runs"], target))
+    sys.stdout.write(text if args.json else markdown(data["runs"], target, data.get("screen")))
     return 0
 
 

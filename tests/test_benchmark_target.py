@@ -14,9 +14,12 @@ from benchmarks.target import (
     band,
     by_distance,
     cell,
+    distance_at_assignment,
     main,
     markdown,
+    report,
     run_seed,
+    screen,
     seed_range,
     summarise,
     worst_window,
@@ -115,9 +118,34 @@ def test_the_table_puts_each_seed_in_its_column():
 
 
 def test_bad_arguments_exit_with_one_line(capsys):
-    for argv in (["--seeds", "5-2"], ["--workers", "0"], ["--seeds", "0", "--world", "nowhere"]):
+    bad = (["--seeds", "5-2"], ["--workers", "0"], ["--seeds", "0", "--world", "nowhere"], ["--at-least", "-1"])
+    for argv in bad:
         with pytest.raises(SystemExit) as stopped:
             main(argv)
         assert stopped.value.code == 2
         error = capsys.readouterr().err
         assert "Traceback" not in error and error.strip().splitlines()[-1].startswith("target.py: error:")
+
+
+def test_the_screen_keeps_the_seeds_whose_robot_is_that_far_when_the_goal_is_given():
+    """Given at once, the distance is the start pose's; the screen keeps the seeds at or beyond the threshold."""
+    from sbl_engine.experiments.presets import preset
+    from sbl_engine.experiments.run import environment_for
+
+    at_once = Target(goal_after=0, max_actions=0)
+    distances = {}
+    for seed in range(8):
+        start = environment_for("box", preset("A"), seed).pose
+        distances[seed] = round(((start.x - 37.0) ** 2 + (start.y - 37.0) ** 2) ** 0.5, 1)
+    threshold = sorted(distances.values())[4]
+    far = [seed for seed in range(8) if distances[seed] >= threshold]
+    assert screen(at_once, range(8), threshold) == far and 0 < len(far) < 8
+    later = Target(goal_after=5, max_actions=8)
+    assert distance_at_assignment((later, 2)) == run_seed((later, 2))["distance_at_goal"]
+
+    data = report(at_once, range(8), 1, at_least=threshold)
+    assert [run["seed"] for run in data["runs"]] == far
+    assert data["screen"] == {"at_least": threshold, "seeds": 8, "kept": len(far)}
+    assert data["summary"]["met"] is None
+    text = markdown(data["runs"], at_once, data["screen"])
+    assert f"Only the {len(far)} of 8 seeds" in text and "not judged on a screened set" in text
