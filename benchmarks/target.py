@@ -302,13 +302,16 @@ def report(target: Target, seeds: Iterable[int], workers: int, at_least: float |
     """Run the seeds (in ``workers`` processes when more than one) and gather the JSON report; with
     ``at_least``, only those :func:`screen` keeps, and the report's ``screen`` says how many of how many."""
     chosen = list(seeds)
+
+    def screened_runs(executor: Executor | None = None) -> tuple[list[int], list[dict[str, Any]]]:
+        kept = chosen if at_least is None else screen(target, chosen, at_least, executor)
+        return kept, runs(target, kept, executor)
+
     if workers == 1:
-        kept = chosen if at_least is None else screen(target, chosen, at_least)
-        done = runs(target, kept)
+        kept, done = screened_runs()
     else:
         with process_executor(workers) as pool:
-            kept = chosen if at_least is None else screen(target, chosen, at_least, pool)
-            done = runs(target, kept, pool)
+            kept, done = screened_runs(pool)
     summary = summarise(done)
     data: dict[str, Any] = {"target": asdict(target), "runs": done, "summary": summary}
     if at_least is not None:
