@@ -1,4 +1,4 @@
-"""The robot's body: motor commands, walls that stop it, determinism under a seed."""
+"""The robot's body: motor commands, walls that stop it (or that it slides along), determinism under a seed."""
 
 import math
 
@@ -10,6 +10,8 @@ from sbl_engine.robot import Pose, RobotError, Simulator, load_world
 from sbl_engine.robot.physics import RobotBody
 
 WORLD = load_world("box")
+SLIDING = WORLD.model_copy(update={"physics": WORLD.physics.model_copy(update={"walls": "slide"})})
+STOPPING = WORLD.model_copy(update={"physics": WORLD.physics.model_copy(update={"walls": "stop"})})
 QUIET = WORLD.model_copy(update={"noise": WORLD.noise.model_copy(update={"actuation": type(WORLD.noise.actuation)()})})
 
 
@@ -52,14 +54,42 @@ def test_backing_into_a_wall_leaves_the_robot_where_it_is():
         assert body.pose == against
 
 
-def test_driving_at_a_slant_into_a_wall_does_not_slide_along_it():
-    body = RobotBody(WORLD, Pose(10.0, 10.0, 200.0))
+def test_driving_at_a_slant_into_a_wall_does_not_slide_along_it_when_walls_stop():
+    body = RobotBody(STOPPING, Pose(10.0, 10.0, 200.0))
     body.drive(30.0)
     stopped = body.pose
     body.drive(3.0)
     assert body.pose == stopped and stopped.x < 3.1
 
 
+@pytest.mark.parametrize("heading", [30.0, 60.0, 120.0, 150.0])
+def test_driving_at_a_slant_into_a_sliding_wall_moves_along_it_by_the_drive_s_share_along_the_wall(heading):
+    body = RobotBody(SLIDING, Pose(24.0, 44.9, heading))
+    moved = body.drive(3.0)
+    along = 3.0 * math.cos(math.radians(heading))
+    assert 44.9 <= body.pose.y <= 45.0 and not body.touches_wall()
+    assert body.pose.x - 24.0 == pytest.approx(along, abs=0.03)
+    assert moved == pytest.approx(abs(along), abs=0.03)
+
+
+def test_a_sliding_wall_still_holds_a_robot_backed_square_against_it():
+    body = RobotBody(SLIDING, Pose(24.0, 10.0, 90.0))
+    body.drive(-20.0)
+    against = body.pose
+    for _ in range(3):
+        assert abs(body.drive(-3.0)) < 1e-9
+        assert close(body.pose, against, 1e-9)
+
+
+def test_a_corner_stops_a_robot_that_slides_into_it():
+    body = RobotBody(SLIDING, Pose(40.0, 40.0, 30.0))
+    body.drive(30.0)
+    cornered = body.pose
+    assert cornered.x > 44.9 and cornered.y > 44.9
+    assert body.drive(3.0) == 0.0 and body.pose == cornered
+
+
+@pytest.mark.parametrize("world", [STOPPING, SLIDING], ids=["stop", "slide"])
 @settings(max_examples=25, deadline=None)
 @given(
     st.floats(3.5, 44.5),
@@ -67,8 +97,8 @@ def test_driving_at_a_slant_into_a_wall_does_not_slide_along_it():
     st.floats(0, 360),
     st.lists(st.sampled_from([3.0, -3.0, 30.0, -45.0, 25.0]), min_size=1, max_size=6),
 )
-def test_the_robot_never_leaves_the_box(x, y, heading, commands):
-    body = RobotBody(WORLD, Pose(x, y, heading))
+def test_the_robot_never_leaves_the_box(world, x, y, heading, commands):
+    body = RobotBody(world, Pose(x, y, heading))
     for command in commands:
         if abs(command) > 5:
             body.turn(command)

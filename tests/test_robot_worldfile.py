@@ -90,6 +90,16 @@ def test_wrong_type_is_located_at_the_value():
     assert message.startswith("box.width:")
 
 
+def test_walls_stop_unless_the_world_says_they_slide():
+    assert load_world("box").physics.walls == "stop"
+    sliding = parse_world(box_text().replace("  substeps: 4", "  substeps: 4\n  walls: slide"), "w.yaml")
+    assert sliding.physics.walls == "slide"
+    text = box_text().replace("  substeps: 4", "  substeps: 4\n  walls: glide")
+    [(line, column, message)] = problems_of(text)
+    assert (line, column) == (line_of(text, "walls: glide"), 10)
+    assert message.startswith("physics.walls:") and "'stop'" in message and "'slide'" in message
+
+
 def test_several_problems_are_reported_together_in_file_order():
     text = box_text().replace("fov: 60.0", "fov: 200.0").replace("north: [210, 40, 40]", "north: [210, 40, 400]")
     found = problems_of(text)

@@ -3,9 +3,18 @@
 The robot is a dynamic round body; the four walls are static segments. A
 motor command (drive a distance, turn an angle) sets the body's velocity for
 as many fixed steps as the command takes at the robot's speed, each step cut
-into substeps as pymunk advises. A wall stops the robot: when a substep would
-make the body overlap a wall, that substep is undone and the command ends, so
-a robot backed against a wall stays exactly where it is, as in the paper.
+into substeps as pymunk advises. What a wall does is the world's
+``physics.walls``:
+
+* ``stop``: when a substep would make the body overlap a wall, that substep is
+  undone and the command ends;
+* ``slide``: the substep is undone and taken again with the part of the
+  velocity that runs into the wall removed, so a robot driving at a slant into
+  a wall slides along it, as a round body on a smooth wall does; only when it
+  still overlaps (a corner) does the command end.
+
+Either way a robot backed square against a wall stays where it is, as in the
+paper.
 
 Nothing here is random: actuation noise is drawn by the caller and folded into
 the commanded distance, angle and drift.
@@ -44,6 +53,7 @@ class RobotBody:
         self._turn_rate = math.radians(world.robot.turn_rate)
         self._dt = world.physics.time_step
         self._substeps = world.physics.substeps
+        self._slide = world.physics.walls == "slide"
         self._space = pymunk.Space()
         self._space.gravity = (0.0, 0.0)
         self._walls = self._add_walls(world.box.width, world.box.depth)
@@ -53,10 +63,10 @@ class RobotBody:
         self._space.add(self._body, self._shape)
         self.place(pose)
 
-    def _add_walls(self, width: float, depth: float) -> list[pymunk.Segment]:
+    def _add_walls(self, width: float, depth: float) -> dict[pymunk.Segment, tuple[float, float]]:
         r = _WALL_THICKNESS
         corners = [(0.0, depth), (width, depth), (width, 0.0), (0.0, 0.0)]
-        walls = []
+        walls = {}
         for index, start in enumerate(corners):
             end = corners[(index + 1) % 4]
             ax, ay = start
@@ -66,7 +76,7 @@ class RobotBody:
             shift = (-nx / length * r, -ny / length * r)
             a = (ax + shift[0], ay + shift[1])
             b = (bx + shift[0], by + shift[1])
-            walls.append(pymunk.Segment(self._space.static_body, a, b, r))
+            walls[pymunk.Segment(self._space.static_body, a, b, r)] = (nx / length, ny / length)
         self._space.add(*walls)
         return walls
 
@@ -99,13 +109,18 @@ class RobotBody:
 
     def touches_wall(self) -> bool:
         """Whether the body overlaps a wall."""
-        return any(hit.shape in self._walls for hit in self._space.shape_query(self._shape))
+        return bool(self._touched())
+
+    def _touched(self) -> list[tuple[float, float]]:
+        """The inward normals of the walls the body overlaps."""
+        return [self._walls[hit.shape] for hit in self._space.shape_query(self._shape) if hit.shape in self._walls]
 
     def drive(self, distance: float, drift: float = 0.0) -> float:
         """Drive ``distance`` inches along the heading (negative: backwards), turning ``drift`` degrees on the way.
 
         Returns:
-            The distance actually covered before a wall stopped the robot.
+            The straight-line distance actually covered: less than ``distance`` when a wall
+            stopped the robot or it slid along one.
         """
         steps = max(1, math.ceil(abs(distance) / self._speed / self._dt))
         speed = distance / (steps * self._dt)
@@ -125,12 +140,29 @@ class RobotBody:
         sub_dt = self._dt / self._substeps
         for _ in range(steps * self._substeps):
             position, angle = body.position, body.angle
-            body.velocity = (speed * math.cos(angle), speed * math.sin(angle))
+            vx, vy = speed * math.cos(angle), speed * math.sin(angle)
+            body.velocity = (vx, vy)
             body.angular_velocity = spin
             self._space.step(sub_dt)
-            if self.touches_wall():
+            touched = self._touched()
+            if touched and self._slide:
+                body.position, body.angle = position, angle
+                body.velocity = _along(vx, vy, touched)
+                body.angular_velocity = spin
+                self._space.step(sub_dt)
+                touched = self._touched()
+            if touched:
                 body.position, body.angle = position, angle
                 break
         body.velocity = (0.0, 0.0)
         body.angular_velocity = 0.0
         self._space.reindex_shapes_for_body(body)
+
+
+def _along(vx: float, vy: float, normals: list[tuple[float, float]]) -> tuple[float, float]:
+    """The velocity ``(vx, vy)`` without its part into each wall whose inward normal is in ``normals``."""
+    for nx, ny in normals:
+        into = vx * nx + vy * ny
+        if into < 0:
+            vx, vy = vx - into * nx, vy - into * ny
+    return vx, vy

@@ -171,6 +171,8 @@ class PhysicsSettings(_Strict):
     """Seconds per step."""
     substeps: PositiveInt = 4
     """pymunk steps per time step, for stable contacts."""
+    walls: Literal["stop", "slide"] = "stop"
+    """What a wall does to a drive that runs into it: ``stop`` it, or let the robot ``slide`` along it."""
 
 
 class PerceptorSettings(_Strict):
