@@ -34,8 +34,10 @@ def test_json_prints_the_runs_figures_as_the_last_line(capsys):
 
 def test_a_goal_in_view_when_given_counts_only_once_a_plan_reaches_it(capsys):
     """Seed 9 already sees red-blue at action 60: by default the run goes on until a plan brings it back;
-    ``--until seen`` ends the run there, not by a plan (the paper's trial)."""
+    ``--until seen`` ends the run there, not by a plan (the paper's trial). Exploring by action, the plan
+    comes within seven actions (by effect, at 167)."""
     argv = ["learn", "--seed", "9", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "100", "--json"]
+    argv += ["--explore-by", "action"]
     assert main(argv) == 0
     pursued = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert pursued["seen_by_chance"] >= 1 and pursued["reached_by_plan"] is True

@@ -4,10 +4,24 @@ from __future__ import annotations
 
 import argparse
 
-__all__ = ["UNTIL", "count", "positive"]
+__all__ = ["EXPLORE_BY", "UNTIL", "add_explore_by", "count", "positive"]
 
 UNTIL = ("plan", "seen")
 """``--until``'s choices (``sbl learn``, ``sbl plan``): the goal is reached only by a plan, or when first seen."""
+
+EXPLORE_BY = ("effect", "action")
+"""``--explore-by``'s choices, the default first: ``Agent(explore_by=...)`` (:mod:`sbl_engine.learner.effects`)."""
+
+
+def add_explore_by(parser: argparse.ArgumentParser, resumed: str = "") -> None:
+    """Add ``--explore-by`` (``sbl learn``, ``sbl plan``); ``resumed`` ends its help."""
+    parser.add_argument(
+        "--explore-by",
+        choices=EXPLORE_BY,
+        default=EXPLORE_BY[0],
+        help="what exploration draws equally often while a goal stands: every group of actions with alike "
+        "learned effects (default) or every action, as the paper's robot" + resumed,
+    )
 
 
 def count(text: str) -> int:

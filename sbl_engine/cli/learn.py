@@ -16,6 +16,10 @@ by a plan: seen while exploring, or already in view when it is given, it stays
 the goal, the robot moves on, and the run goes on until a plan brings it back
 (``summary`` counts such sightings as ``seen_by_chance``); ``--until seen``
 stops at the first sighting, by plan or not, which is the paper's trial.
+While a goal stands, exploration draws every group of actions with alike
+learned effects equally often (``--explore-by effect``, the default;
+:mod:`sbl_engine.learner.effects`) or every action (``--explore-by action``,
+the paper's robot); a resumed run needs the same again.
 Live progress is printed one line an event (rules created, split and
 refined, surprises, plans, the goal), in the spirit of the paper's Fig. 4,
 then a summary; ``--json`` prints instead, as the last line, one JSON
@@ -50,7 +54,7 @@ from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
 
-from .arguments import UNTIL, count, positive
+from .arguments import UNTIL, add_explore_by, count, positive
 
 if TYPE_CHECKING:
     from sbl_engine.learner.branching import Branching
@@ -126,6 +130,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         help="the goal is reached only by a plan (default; seen by chance it stays the goal) "
         "or when it is first seen, by plan or not (the paper's trial)",
     )
+    add_explore_by(parser, " (give it again with --resume)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.add_argument(
         "--branching",
@@ -226,6 +231,7 @@ def learn(args: argparse.Namespace) -> int:
             success_rates=args.success_rates,
             forgetting=forgetting,  # type: ignore[arg-type]
             reach_by_plan=args.until == "plan",
+            explore_by=args.explore_by,
         )
         checkpointer.save(result.model(), result.actions)
     summary = result.summary()

@@ -236,6 +236,7 @@ def _agent(robot: Robot, chosen: Preset, seed: int, settings: Mapping[str, Any])
         priority=chosen.priority,
         world=robot.world.name,
         exploration="random" if chosen.selection == "random" else "biased",
+        explore_by="effect",
         operator=scripted_operator(seed) if chosen.selection == "human" else None,
         significance=robot_significance(robot),
         matcher=matcher,

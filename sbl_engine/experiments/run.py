@@ -301,6 +301,7 @@ def run_learning(
     success_rates: bool = False,
     forgetting: Forgetting | None = None,
     reach_by_plan: bool = False,
+    explore_by: str = "effect",
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -349,6 +350,10 @@ def run_learning(
             are spent (``sbl learn``'s default, ``--until plan``). Off, the run ends when the goal is
             first seen, by plan or not: the paper's trial, which ``sbl experiments`` discards and
             reruns when no plan reached it. A continued run must be given the same.
+        explore_by: what exploration draws equally often while a goal stands (``Agent(explore_by=...)``,
+            :mod:`sbl_engine.learner.effects`): ``"effect"`` (default, the robot's), every group of actions
+            with alike remembered effects, so that set A's two drives get half of the draws rather than
+            a third; ``"action"``, every action, as the paper's robot. A continued run must be given the same.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -372,6 +377,7 @@ def run_learning(
             operator.restore(saved.operator)
     settings: dict[str, object] = {
         "exploration": "random" if chosen.selection == "random" else "biased",
+        "explore_by": explore_by,
         "operator": operator,
         "significance": robot_significance(robot),
     }

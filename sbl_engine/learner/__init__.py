@@ -13,6 +13,7 @@
 * :mod:`.forgetting` — success rates and forgetting (issue 9, beyond the paper);
 * :mod:`.cycle` — one learning cycle (lines 14, 18-31 of Algorithm 1);
 * :mod:`.acting` — action selection: exploration, the plan, an operator;
+* :mod:`.effects` — actions' effects learned from experience, and exploration by alike effects;
 * :mod:`.agent` — the loop of Algorithm 1 with goals and planning;
 * :mod:`.events` and :mod:`.state` — what happens, and what is saved.
 """
@@ -21,6 +22,7 @@ from .acting import ActionContext, Operator, console_operator
 from .agent import Agent, Subscriber
 from .branching import Branching
 from .cycle import CycleOutcome, Learner
+from .effects import action_effects, by_effect, effect_groups
 from .events import (
     ActionChosen,
     Event,
@@ -77,5 +79,8 @@ __all__ = [
     "Subscriber",
     "Surprise",
     "SurpriseUnexplained",
+    "action_effects",
+    "by_effect",
     "console_operator",
+    "effect_groups",
 ]

@@ -46,6 +46,7 @@ from ..planning.planner import DEFAULT_SETTINGS, Plan, PlannerSettings, PlanStep
 from .acting import EXPLORATION, ActionContext, Operator, Pending, consult, explore
 from .branching import Branching
 from .cycle import Learner
+from .effects import by_effect
 from .events import (
     ActionChosen,
     Event,
@@ -66,13 +67,16 @@ from .priority import OperatorRecord
 from .state import COUNTED, Counters, LearnerState, generator, generator_fields
 from .surprise import EXACT, Significance
 
-__all__ = ["FAILED_TRANSITIONS", "PRIORITY_LEARNING", "REASONS", "Agent", "Subscriber"]
+__all__ = ["EXPLORE_BY", "FAILED_TRANSITIONS", "PRIORITY_LEARNING", "REASONS", "Agent", "Subscriber"]
 
 REASONS = ("evidence", "first")
 """How splitting and refinement may choose their reason (:mod:`.evidence`)."""
 
 PRIORITY_LEARNING = ("operator", "action")
 """How the learner may learn creation's operator order (:mod:`.priority`): one order, or one an action."""
+
+EXPLORE_BY = ("action", "effect")
+"""What exploration draws equally often while a goal stands: every action, or every group of alike effects."""
 
 FAILED_TRANSITIONS = 64
 """How many plan steps that diverged the agent remembers, to plan around them (the oldest go first)."""
@@ -91,6 +95,12 @@ class Agent:
         model: rules to start from (with their instances).
         state: a saved :class:`LearnerState` to resume from (see :meth:`resume`).
         exploration: ``"biased"`` (default) or ``"random"``.
+        explore_by: what exploration draws equally often while a goal stands: ``"action"``
+            (default), every action, as the paper's robot does; or ``"effect"``, every group of
+            actions whose remembered effects are alike, learned from the last
+            :data:`~.evidence.CAPACITY` instances (:mod:`.effects`; with ``reasons="first"`` the
+            learner remembers none, and draws are by action). Without a goal, draws are by action
+            either way. Not saved: give it again to :meth:`resume`.
         operator: confirms or overrides each action (section VII.E).
         goal: a goal scene (:class:`~sbl_rules.Observation`), a condition clause, or a goal.
         verify: prove every split, refinement and abstraction (raises on a violated identity).
@@ -146,6 +156,7 @@ class Agent:
         model: WorldModel | None = None,
         state: LearnerState | None = None,
         exploration: str = "biased",
+        explore_by: str = "action",
         operator: Operator | None = None,
         goal: Goal | Observation | Clause | None = None,
         verify: bool = False,
@@ -166,6 +177,8 @@ class Agent:
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
+        if explore_by not in EXPLORE_BY:
+            raise ModelError(f"unknown explore_by {explore_by!r}: expected one of {list(EXPLORE_BY)}")
         if reasons not in REASONS:
             raise ModelError(f"unknown reasons {reasons!r}: expected one of {list(REASONS)}")
         if priority_learning is not None and priority_learning not in PRIORITY_LEARNING:
@@ -193,6 +206,7 @@ class Agent:
             forgetting=forgetting,
         )
         self._exploration, self._operator = exploration, operator
+        self._explore_by = explore_by
         self._matcher: SceneMatcher = matcher if matcher is not None else ToleranceMatcher()
         self._planner = planner
         if patience < 1 or detour < 0:
@@ -230,7 +244,7 @@ class Agent:
         :meth:`to_model` saves it): ``Agent.resume(load_model(path),
         environment=world)``. The environment (required) must be restored to the
         pose it had; ``settings`` are the keyword arguments of the constructor
-        that are not saved (exploration, operator, verify, matcher, planner,
+        that are not saved (exploration, explore_by, operator, verify, matcher, planner,
         semantic_duplicates, patience, detour, significance, reasons, branching,
         priority_learning, feature_abstraction, success_rates, forgetting).
 
@@ -436,7 +450,7 @@ class Agent:
         if plan_step is not None:
             recommended, source = plan_step.action, "plan"
         else:
-            recommended, self._pending = explore(self._exploration, self._rng, self._actions, self._pending)
+            recommended, self._pending = explore(self._exploration, self._rng, self._drawn(), self._pending)
             source = "explore"
         action = recommended
         if self._operator is not None:
@@ -448,6 +462,13 @@ class Agent:
                     self._plan, plan_step = [], None
                     self._publish(events, PlanAbandoned(step, "operator"))
         return action, source, recommended, plan_step
+
+    def _drawn(self) -> tuple[str, ...]:
+        """The actions exploration draws from uniformly: by effect while a goal stands, if so set."""
+        experience = self._learner.experience
+        if self._explore_by == "effect" and self._goal is not None and experience is not None:
+            return by_effect(self._actions, experience)
+        return self._actions
 
     def _ensure_plan(self, step: int, before: Observation, events: list[Event]) -> None:
         if self._plan:
