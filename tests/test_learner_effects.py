@@ -14,7 +14,7 @@ from sbl_engine.learner import ActionChosen, Agent, action_effects, by_effect, e
 from sbl_engine.learner.agent import EXPLORE_BY
 from sbl_engine.learner.effects import cosine
 from sbl_engine.symbolic_world import SymbolicWorld
-from sbl_rules import Observation
+from sbl_rules import ModelError, Observation
 
 
 def seen(size, x):
@@ -199,7 +199,7 @@ def test_the_same_seed_explores_by_effect_the_same_way():
 
 def test_the_choices_of_the_cli_are_the_agents():
     assert set(CLI_EXPLORE_BY) == set(EXPLORE_BY)
-    with pytest.raises(Exception, match="explore_by"):
+    with pytest.raises(ModelError, match="explore_by"):
         set_a(1, explore_by="label")
 
 
