@@ -189,7 +189,8 @@ def test_while_a_goal_stands_the_drives_get_half_of_the_draws():
 
 
 def test_the_same_seed_explores_by_effect_the_same_way():
-    first, second = set_a(9, explore_by="effect")[1], set_a(9, explore_by="effect")[1]
+    settings = {"explore_by": "effect", "patience": 1, "detour": 1000}
+    first, second = set_a(9, **settings)[1], set_a(9, **settings)[1]
     for agent in (first, second):
         agent.run(100)
         agent.set_goal(Observation({"BlueWall": (9999, 1, 1)}))
