@@ -15,7 +15,7 @@ Usage::
 
     python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
         [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
-        [--at-least INCHES]
+        [--explore-by effect|action] [--at-least INCHES]
 
 ``--json`` prints one JSON object (the arguments, every run and the summary) instead of the
 table; ``--save FILE`` also writes it (atomically). Progress goes to standard error. The table
@@ -74,6 +74,7 @@ class Target:
     goal_scene: str = "red-blue"
     goal_after: int = 60
     max_actions: int = 400
+    explore_by: str = "effect"
 
 
 DEFAULT = Target()
@@ -113,6 +114,7 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         goal_after=target.goal_after,
         reach_by_plan=True,
         checkpoint=at_assignment,
+        explore_by=target.explore_by,
     )
     if target.goal_after == 0:
         start = environment_for(target.world, preset(target.preset), seed).pose
@@ -236,7 +238,9 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
     (a report's ``screen``) says which seeds were kept, and a screened table is not judged."""
     lines = [
         f"`sbl learn --world {target.world} --preset {target.preset} --goal-scene {target.goal_scene} "
-        f"--goal-after {target.goal_after} --max-actions {target.max_actions}`: the action a plan reached the "
+        f"--goal-after {target.goal_after} --max-actions {target.max_actions}"
+        + (f" --explore-by {target.explore_by}" if target.explore_by != DEFAULT.explore_by else "")
+        + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
         "| seeds | " + " | ".join(f"+{k}" for k in range(ROW)) + " | by plan |",
@@ -330,6 +334,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--goal-scene", default=DEFAULT.goal_scene)
     parser.add_argument("--goal-after", type=int, default=DEFAULT.goal_after)
     parser.add_argument("--max-actions", type=int, default=DEFAULT.max_actions)
+    parser.add_argument(
+        "--explore-by",
+        choices=("effect", "action"),
+        default=DEFAULT.explore_by,
+        help="sbl learn's --explore-by: exploration by alike effects while a goal stands (default) or by action",
+    )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
     parser.add_argument(
@@ -343,7 +353,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error("--workers must be at least 1, --goal-after and --max-actions not negative")
     if args.at_least is not None and not args.at_least >= 0:
         parser.error(f"--at-least must be a distance of 0 inches or more, not {args.at_least}")
-    target = Target(args.world, args.preset, args.goal_scene, args.goal_after, args.max_actions)
+    target = Target(args.world, args.preset, args.goal_scene, args.goal_after, args.max_actions, args.explore_by)
     try:
         data = report(target, args.seeds, args.workers, args.at_least)
     except SblError as error:
