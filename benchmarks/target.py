@@ -51,6 +51,7 @@ from typing import Any  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from sbl_engine.cli.arguments import EXPLORE_BY  # noqa: E402
 from sbl_engine.experiments.presets import preset  # noqa: E402
 from sbl_engine.experiments.run import environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
@@ -74,7 +75,7 @@ class Target:
     goal_scene: str = "red-blue"
     goal_after: int = 60
     max_actions: int = 400
-    explore_by: str = "effect"
+    explore_by: str = EXPLORE_BY[0]
 
 
 DEFAULT = Target()
@@ -336,7 +337,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--max-actions", type=int, default=DEFAULT.max_actions)
     parser.add_argument(
         "--explore-by",
-        choices=("effect", "action"),
+        choices=EXPLORE_BY,
         default=DEFAULT.explore_by,
         help="sbl learn's --explore-by: exploration by alike effects while a goal stands (default) or by action",
     )
