@@ -51,9 +51,9 @@ from typing import Any  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sbl_engine.cli.arguments import EXPLORE_BY  # noqa: E402
+from sbl_engine.cli.arguments import EXPLORE_BY, share  # noqa: E402
 from sbl_engine.experiments.presets import preset  # noqa: E402
-from sbl_engine.experiments.run import environment_for, run_learning  # noqa: E402
+from sbl_engine.experiments.run import ROBOT_PLANNER, environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
 from sbl_engine.robot import load_world  # noqa: E402
 from sbl_rules import SblError, WorldModel  # noqa: E402
@@ -76,6 +76,7 @@ class Target:
     goal_after: int = 60
     max_actions: int = 400
     explore_by: str = EXPLORE_BY[0]
+    support: float = ROBOT_PLANNER.support
 
 
 DEFAULT = Target()
@@ -116,6 +117,7 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         reach_by_plan=True,
         checkpoint=at_assignment,
         explore_by=target.explore_by,
+        planner=replace(ROBOT_PLANNER, support=target.support),
     )
     if target.goal_after == 0:
         start = environment_for(target.world, preset(target.preset), seed).pose
@@ -241,6 +243,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
         f"`sbl learn --world {target.world} --preset {target.preset} --goal-scene {target.goal_scene} "
         f"--goal-after {target.goal_after} --max-actions {target.max_actions}"
         + (f" --explore-by {target.explore_by}" if target.explore_by != DEFAULT.explore_by else "")
+        + (f" --support {target.support:g}" if target.support != DEFAULT.support else "")
         + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
@@ -341,6 +344,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         default=DEFAULT.explore_by,
         help="sbl learn's --explore-by: exploration by alike effects while a goal stands (default) or by action",
     )
+    parser.add_argument(
+        "--support",
+        type=share,
+        default=DEFAULT.support,
+        metavar="SHARE",
+        help="sbl learn's --support: the planner hopes for an abstract rule whose transition at least this share "
+        f"of the remembered instances saw (default: {DEFAULT.support:g}, every one, as the paper's planner)",
+    )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
     parser.add_argument(
@@ -354,7 +365,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error("--workers must be at least 1, --goal-after and --max-actions not negative")
     if args.at_least is not None and not args.at_least >= 0:
         parser.error(f"--at-least must be a distance of 0 inches or more, not {args.at_least}")
-    target = Target(args.world, args.preset, args.goal_scene, args.goal_after, args.max_actions, args.explore_by)
+    target = Target(
+        args.world, args.preset, args.goal_scene, args.goal_after, args.max_actions, args.explore_by, args.support
+    )
     try:
         data = report(target, args.seeds, args.workers, args.at_least)
     except SblError as error:

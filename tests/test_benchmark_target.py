@@ -41,19 +41,28 @@ def run(seed, reached=True, at=70, seen=0, distance=20.0):
 
 def test_a_seed_runs_as_sbl_learn_json_runs_it(capsys):
     """The same figures (noting where the robot was when the goal was given changes nothing), with
-    ``--explore-by`` passed on alike: seed 3 reaches the goal at 77 by effect and at 68 by action."""
-    argv = ["learn", "--world", "box", "--preset", "A", "--seed", "3", "--goal-scene", "red-blue", "--goal-after", "60"]
+    ``--explore-by`` and ``--support`` passed on alike: in 80 actions, seed 3 reaches the goal at 77 by
+    effect and at 68 by action, and seed 330 at 74 with ``--support 0.5`` and not at all with the
+    default, the paper's planner (every hope)."""
     runs = {}
-    for explore_by in ("effect", "action"):
-        assert sbl([*argv, "--max-actions", "80", "--explore-by", explore_by, "--json"]) == 0
+    for seed, explore_by, support in (
+        (3, "effect", 0.5),
+        (3, "action", 0.5),
+        (330, "effect", 0.5),
+        (330, "effect", 0.0),
+    ):
+        argv = ["learn", "--world", "box", "--preset", "A", "--seed", str(seed), "--goal-scene", "red-blue"]
+        options = ["--goal-after", "60", "--max-actions", "80", "--explore-by", explore_by, "--support", f"{support:g}"]
+        assert sbl([*argv, *options, "--json"]) == 0
         printed = json.loads(capsys.readouterr().out.splitlines()[-1])
-        ours = run_seed((Target(max_actions=80, explore_by=explore_by), 3))
+        ours = run_seed((Target(max_actions=80, explore_by=explore_by, support=support), seed))
         assert {k: v for k, v in ours.items() if k not in ("seconds", "distance_at_goal")} == {
             k: v for k, v in printed.items() if k != "seconds"
         }
         assert 0 < ours["distance_at_goal"] < 48 * 2**0.5
-        runs[explore_by] = ours["goal_at"]
-    assert runs["effect"] != runs["action"]
+        runs[seed, explore_by, support] = ours["goal_at"], ours["actions"], ours["surprises"]
+    assert runs[3, "effect", 0.5] != runs[3, "action", 0.5]
+    assert runs[330, "effect", 0.5] != runs[330, "effect", 0.0]
 
 
 def test_the_distance_is_from_the_goal_pose_where_the_goal_was_given():
@@ -114,6 +123,7 @@ def test_fewer_than_ten_seeds_are_not_judged():
     assert "fewer than ten seeds" in markdown([run(seed) for seed in range(4)], Target())
     assert "--max-actions 400`" in markdown([run(0)], Target())
     assert "--max-actions 400 --explore-by action`" in markdown([run(0)], Target(explore_by="action"))
+    assert "--max-actions 400 --support 0.5`" in markdown([run(0)], Target(support=0.5))
 
 
 def test_the_table_puts_each_seed_in_its_column():

@@ -139,3 +139,7 @@ def test_combinations_defaults_to_the_robots_planner():
     assert ROBOT_PLANNER.magnitudes == "feature"
     chosen = robot_planner(parser.parse_args(["learn", "--combinations", "3", "--magnitudes", "last"]))
     assert (chosen.combinations, chosen.magnitudes) == (3, "last")
+    assert ROBOT_PLANNER.support == 0 and robot_planner(parser.parse_args(["learn", "--support", "0.5"])).support == 0.5
+    for bad in ("1.5", "-0.1", "half"):
+        with pytest.raises(SystemExit):
+            parser.parse_args(["learn", "--support", bad])

@@ -28,6 +28,8 @@ from sbl_engine.planning import (
     forecast_appearing,
     search,
     settled,
+    supported,
+    transition_support,
 )
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, ModelError, Not, Observation, Or, Prediction, Rule, WorldModel
@@ -138,7 +140,8 @@ def test_a_plan_chains_rules_to_a_condition_goal():
     assert all(step.rules == ("1",) for step in plan.steps)
 
 
-def test_an_abstract_rule_supplies_a_transition_the_pairs_hide():
+def floor_pair():
+    """Rules 1 and 3 of the paper, a split pair, and rule 5, its abstract rule (the floor vanishes)."""
     rule_1 = Rule(
         "1",
         And(RED, FLOOR),
@@ -158,12 +161,47 @@ def test_an_abstract_rule_supplies_a_transition_the_pairs_hide():
         after_past=FULL,
     )
     rule_5 = Rule("5", RED, "F", Prediction("WhiteFloor", "~"), abstract=True, sources=("1", "3"))
+    return rule_1, rule_3, rule_5
+
+
+def test_an_abstract_rule_supplies_a_transition_the_pairs_hide():
+    rule_1, rule_3, rule_5 = floor_pair()
     goal = GoalScene(FULL)
     assert find_plan([rule_1, rule_3], NEAR, goal, ("F",)) is None
     plan = find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",))
     assert plan.actions == ("F",) and plan.steps[0].rules == ("1", "5")
     assert plan.steps[0].expected.features == FULL.features
     assert find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=PlannerSettings(abstract=False)) is None
+
+
+def test_an_abstract_rule_is_hoped_for_only_where_the_remembered_instances_saw_its_transition():
+    rule_1, rule_3, rule_5 = floor_pair()
+    goal = GoalScene(FULL)
+    stayed = (NEAR, "F", Observation({"RedWall": (7000, 160, 70), "WhiteFloor": (2900, 160, 200)}, {"Range": 12}))
+    vanished = (NEAR, "F", FULL)
+    elsewhere = (FULL, "B", NEAR)
+    hoping = PlannerSettings(support=0.5)
+    assert transition_support(rule_5, [(b, a) for b, _, a in (stayed, stayed, vanished)]) == (1, 3)
+    assert find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=hoping, experience=[stayed] * 2) is None
+    for experience in ([stayed, vanished], [vanished], [elsewhere], []):
+        plan = find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=hoping, experience=experience)
+        assert plan is not None and plan.steps[0].rules == ("1", "5")
+    paper = find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), experience=[stayed] * 2)
+    assert paper is not None and paper.steps[0].rules == ("1", "5")
+    with pytest.raises(ValueError, match="support"):
+        PlannerSettings(support=1.5)
+
+
+@given(observations(), observations(), observations(), observations())
+@settings(max_examples=60, deadline=None)
+def test_support_asks_less_of_a_hope_as_its_least_share_falls(first, second, third, fourth):
+    _, _, rule_5 = floor_pair()
+    instances = [(first, second), (second, third), (third, fourth), (fourth, first)]
+    happened, held = transition_support(rule_5, instances)
+    assert 0 <= happened <= held <= len(instances)
+    verdicts = [supported(rule_5, instances, least) for least in (1.0, 0.75, 0.5, 0.25, 0.0)]
+    assert verdicts == sorted(verdicts) and verdicts[-1]
+    assert verdicts[0] == (happened == held)
 
 
 def test_a_goal_already_reached_needs_no_step():

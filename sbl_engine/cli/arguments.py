@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-__all__ = ["EXPLORE_BY", "UNTIL", "add_explore_by", "count", "positive"]
+__all__ = ["EXPLORE_BY", "UNTIL", "add_explore_by", "count", "positive", "share"]
 
 UNTIL = ("plan", "seen")
 """``--until``'s choices (``sbl learn``, ``sbl plan``): the goal is reached only by a plan, or when first seen."""
@@ -40,6 +40,21 @@ def positive(text: str) -> int:
         argparse.ArgumentTypeError: anything else; argparse turns it into exit 2.
     """
     return _at_least(text, 1)
+
+
+def share(text: str) -> float:
+    """A number from 0 to 1 (``sbl learn --support``).
+
+    Raises:
+        argparse.ArgumentTypeError: anything else; argparse turns it into exit 2.
+    """
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"expected a number from 0 to 1, not {text!r}")
+    return value
 
 
 def _at_least(text: str, lowest: int) -> int:

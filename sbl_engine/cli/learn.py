@@ -37,9 +37,12 @@ actions, so that the same command line with ``--resume`` ends as the run
 would have ended without stopping. ``--branching`` turns on probabilistic rules
 (section VIII, ``Agent(branching=Branching())``); a resumed run needs it again.
 ``--combinations N`` lets the planner's forecast of an action take up to N ways its rules' disjunctions
-may come true (1, the robot's default: as they last came true). ``--learn-priority`` (``action``, the
-default, or ``operator``) lets the learner adapt creation's operator order
-from the surprises of each operator's rules (:mod:`sbl_engine.learner.priority`);
+may come true (1, the robot's default: as they last came true). ``--support SHARE`` is the least share
+of the remembered instances, where an abstract rule's conditions held, that saw its transition, for the
+planner to hope for it (0, the default: every abstract rule, as the paper's planner; measured at 0.5 in
+session 19 and not made the default, ``docs/algorithm.md``).
+``--learn-priority`` (``action``, the default, or ``operator``) lets the learner adapt creation's operator
+order from the surprises of each operator's rules (:mod:`sbl_engine.learner.priority`);
 the summary then names the order each action ended with (``creation_priority``
 in ``--json``). Bad arguments exit 2 with a message.
 """
@@ -54,7 +57,7 @@ from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
 
-from .arguments import UNTIL, add_explore_by, count, positive
+from .arguments import UNTIL, add_explore_by, count, positive, share
 
 if TYPE_CHECKING:
     from sbl_engine.learner.branching import Branching
@@ -122,6 +125,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         metavar="N",
         help="how many ways the matching rules of an action may come true together in the planner's "
         f"forecasts (default: the robot planner's 1, as they last came true; the engine's is {MAX_COMBINATIONS})",
+    )
+    parser.add_argument(
+        "--support",
+        type=share,
+        default=None,
+        metavar="SHARE",
+        help="the least share of the remembered instances, where an abstract rule's conditions held, that saw "
+        "its transition, for the planner to hope for it (default: 0, every abstract rule, as the paper's planner)",
     )
     parser.add_argument(
         "--until",
@@ -290,11 +301,12 @@ def _print_summary(summary: dict[str, object], out: str | None) -> None:
 
 
 def robot_planner(args: argparse.Namespace) -> PlannerSettings:
-    """The robot's planner (:data:`~sbl_engine.experiments.run.ROBOT_PLANNER`) with ``--magnitudes`` and
-    ``--combinations`` applied."""
+    """The robot's planner (:data:`~sbl_engine.experiments.run.ROBOT_PLANNER`) with ``--magnitudes``,
+    ``--combinations`` and ``--support`` applied."""
     from dataclasses import replace
 
     from sbl_engine.experiments.run import ROBOT_PLANNER
 
     combinations = ROBOT_PLANNER.combinations if args.combinations is None else args.combinations
-    return replace(ROBOT_PLANNER, magnitudes=args.magnitudes, combinations=combinations)
+    support = ROBOT_PLANNER.support if args.support is None else args.support
+    return replace(ROBOT_PLANNER, magnitudes=args.magnitudes, combinations=combinations, support=support)

@@ -1,13 +1,13 @@
 """Actions' effects, learned from experience, and exploration that draws each kind of effect equally often.
 
-SBL's robot knows nothing of its actions but their labels (section III), and
-exploration draws every label equally often (line 11 of Algorithm 1). With the
-paper's set A that is two drives and four turns in place, so two exploratory
-actions in three turn the robot where it stands. While a goal stands,
-exploration is what carries the robot to a place from which a plan reaches the
-goal, and turning in place does not; the runs of issue 6's target that fail are
-those that stay far from the goal while they explore (``docs/algorithm.md``,
-*Acting*).
+SBL's robot knows nothing of its actions but their labels ("the meaning or
+outcome of each action is unknown", section IV), and exploration draws every
+label equally often (line 11 of Algorithm 1). With the paper's set A that is
+two drives and four turns in place, so two exploratory actions in three turn
+the robot where it stands. While a goal stands, exploration is what carries
+the robot to a place from which a plan reaches the goal, and turning in place
+does not; the runs of issue 6's target that fail are those that stay far from
+the goal while they explore (``docs/algorithm.md``, *Acting*).
 
 So, while a goal stands, the agent draws each *group of actions with alike
 effects* equally often, and the actions within a group equally often. What an

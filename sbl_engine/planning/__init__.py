@@ -7,7 +7,19 @@ qualitative change with the magnitude the rule saw last (:func:`forecast`).
 """
 
 from .goals import Goal, GoalCondition, GoalScene, SceneMatcher, ToleranceMatcher, as_goal, goal_reached
-from .planner import Plan, PlannerSettings, PlanStep, RuleIndex, SearchResult, Transition, find_plan, search, settled
+from .planner import (
+    Plan,
+    PlannerSettings,
+    PlanStep,
+    RuleIndex,
+    SearchResult,
+    Transition,
+    find_plan,
+    search,
+    settled,
+    supported,
+    transition_support,
+)
 from .prediction import Forecaster, alternatives, chosen_predictions, forecast, forecast_appearing
 
 __all__ = [
@@ -32,4 +44,6 @@ __all__ = [
     "goal_reached",
     "search",
     "settled",
+    "supported",
+    "transition_support",
 ]
