@@ -15,7 +15,8 @@ Usage::
 
     python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
         [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
-        [--explore-by effect|action] [--at-least INCHES]
+        [--explore-by effect|action] [--support SHARE] [--reasons evidence|separating|first]
+        [--at-least INCHES]
 
 ``--json`` prints one JSON object (the arguments, every run and the summary) instead of the
 table; ``--save FILE`` also writes it (atomically). Progress goes to standard error. The table
@@ -51,7 +52,7 @@ from typing import Any  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sbl_engine.cli.arguments import EXPLORE_BY, share  # noqa: E402
+from sbl_engine.cli.arguments import EXPLORE_BY, REASONS, share  # noqa: E402
 from sbl_engine.experiments.presets import preset  # noqa: E402
 from sbl_engine.experiments.run import ROBOT_PLANNER, environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
@@ -77,6 +78,7 @@ class Target:
     max_actions: int = 400
     explore_by: str = EXPLORE_BY[0]
     support: float = ROBOT_PLANNER.support
+    reasons: str = REASONS[0]
 
 
 DEFAULT = Target()
@@ -118,6 +120,7 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         checkpoint=at_assignment,
         explore_by=target.explore_by,
         planner=replace(ROBOT_PLANNER, support=target.support),
+        reasons=target.reasons,
     )
     if target.goal_after == 0:
         start = environment_for(target.world, preset(target.preset), seed).pose
@@ -244,6 +247,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
         f"--goal-after {target.goal_after} --max-actions {target.max_actions}"
         + (f" --explore-by {target.explore_by}" if target.explore_by != DEFAULT.explore_by else "")
         + (f" --support {target.support:g}" if target.support != DEFAULT.support else "")
+        + (f" --reasons {target.reasons}" if target.reasons != DEFAULT.reasons else "")
         + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
@@ -352,6 +356,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="sbl learn's --support: the planner hopes for an abstract rule whose transition at least this share "
         f"of the remembered instances saw (default: {DEFAULT.support:g}, every one, as the paper's planner)",
     )
+    parser.add_argument(
+        "--reasons",
+        choices=REASONS,
+        default=DEFAULT.reasons,
+        help="sbl learn's --reasons: how splitting and refinement choose their reason (default: evidence)",
+    )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
     parser.add_argument(
@@ -366,7 +376,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.at_least is not None and not args.at_least >= 0:
         parser.error(f"--at-least must be a distance of 0 inches or more, not {args.at_least}")
     target = Target(
-        args.world, args.preset, args.goal_scene, args.goal_after, args.max_actions, args.explore_by, args.support
+        args.world,
+        args.preset,
+        args.goal_scene,
+        args.goal_after,
+        args.max_actions,
+        args.explore_by,
+        args.support,
+        args.reasons,
     )
     try:
         data = report(target, args.seeds, args.workers, args.at_least)

@@ -40,29 +40,27 @@ def run(seed, reached=True, at=70, seen=0, distance=20.0):
 
 
 def test_a_seed_runs_as_sbl_learn_json_runs_it(capsys):
-    """The same figures (noting where the robot was when the goal was given changes nothing), with
-    ``--explore-by`` and ``--support`` passed on alike: in 80 actions, seed 3 reaches the goal at 77 by
-    effect and at 68 by action, and seed 330 at 74 with ``--support 0.5`` and not at all with the
-    default, the paper's planner (every hope)."""
-    runs = {}
-    for seed, explore_by, support in (
-        (3, "effect", 0.5),
-        (3, "action", 0.5),
-        (330, "effect", 0.5),
-        (330, "effect", 0.0),
-    ):
+    """The same figures as ``sbl learn --json`` with ``--explore-by``, ``--support`` and ``--reasons`` set
+    (noting where the robot was when the goal was given changes nothing), and each of them reaches the run:
+    in 80 actions seed 330 reaches the goal at 74 by effect and not by action, and is surprised 53 times
+    rather than 37 with the paper's planner (``--support 0``); seed 303 is surprised 28 times rather than
+    32 with ``--reasons evidence``."""
+    chosen = {"explore_by": "action", "support": 0.5, "reasons": "separating"}
+    options = ["--explore-by", "action", "--support", "0.5", "--reasons", "separating"]
+    flips = {330: ({"explore_by": "effect"}, {"support": 0.0}), 303: ({"reasons": "evidence"},)}
+    for seed, changes in flips.items():
         argv = ["learn", "--world", "box", "--preset", "A", "--seed", str(seed), "--goal-scene", "red-blue"]
-        options = ["--goal-after", "60", "--max-actions", "80", "--explore-by", explore_by, "--support", f"{support:g}"]
-        assert sbl([*argv, *options, "--json"]) == 0
+        assert sbl([*argv, "--goal-after", "60", "--max-actions", "80", *options, "--json"]) == 0
         printed = json.loads(capsys.readouterr().out.splitlines()[-1])
-        ours = run_seed((Target(max_actions=80, explore_by=explore_by, support=support), seed))
+        ours = run_seed((Target(max_actions=80, **chosen), seed))
         assert {k: v for k, v in ours.items() if k not in ("seconds", "distance_at_goal")} == {
             k: v for k, v in printed.items() if k != "seconds"
         }
         assert 0 < ours["distance_at_goal"] < 48 * 2**0.5
-        runs[seed, explore_by, support] = ours["goal_at"], ours["actions"], ours["surprises"]
-    assert runs[3, "effect", 0.5] != runs[3, "action", 0.5]
-    assert runs[330, "effect", 0.5] != runs[330, "effect", 0.0]
+        figures = ours["goal_at"], ours["actions"], ours["surprises"]
+        for change in changes:
+            other = run_seed((Target(max_actions=80, **{**chosen, **change}), seed))
+            assert (other["goal_at"], other["actions"], other["surprises"]) != figures, change
 
 
 def test_the_distance_is_from_the_goal_pose_where_the_goal_was_given():
@@ -124,6 +122,7 @@ def test_fewer_than_ten_seeds_are_not_judged():
     assert "--max-actions 400`" in markdown([run(0)], Target())
     assert "--max-actions 400 --explore-by action`" in markdown([run(0)], Target(explore_by="action"))
     assert "--max-actions 400 --support 0.5`" in markdown([run(0)], Target(support=0.5))
+    assert "--max-actions 400 --reasons separating`" in markdown([run(0)], Target(reasons="separating"))
 
 
 def test_the_table_puts_each_seed_in_its_column():

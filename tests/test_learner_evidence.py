@@ -1,8 +1,15 @@
 """Evidence for a reason, and creation of the next change (docs/algorithm.md)."""
 
+import subprocess
+import sys
+
+import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sbl_engine.learner import Agent
+from sbl_engine.learner.agent import REASONS
+from sbl_engine.learner.branching import inseparable
 from sbl_engine.learner.creation import candidates
 from sbl_engine.learner.cycle import Learner
 from sbl_engine.learner.evidence import Experience, supported_reason
@@ -10,7 +17,7 @@ from sbl_engine.learner.memory import RuleMemory
 from sbl_engine.learner.surprise import EXACT, candidate_reasons, changes, reason
 from sbl_engine.semantics import condition_holds
 from sbl_engine.symbolic_world import SymbolicWorld
-from sbl_rules import DEFAULT_PRIORITY, Condition, Observation, Prediction, Rule
+from sbl_rules import DEFAULT_PRIORITY, Condition, ModelError, Observation, Prediction, Rule
 from sbl_rules.strategies import observations
 
 
@@ -98,7 +105,7 @@ def test_a_flagged_rule_forces_the_creation_of_the_next_change_not_a_duplicate_o
 
 def test_the_switch_chooses_the_papers_reasons_or_the_supported_ones_each_deterministic():
     models = {}
-    for reasons in ("evidence", "first"):
+    for reasons in REASONS:
         lives = []
         for _ in range(2):
             agent = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=3, reasons=reasons)
@@ -107,3 +114,97 @@ def test_the_switch_chooses_the_papers_reasons_or_the_supported_ones_each_determ
         assert lives[0] == lives[1]
         models[reasons] = lives[0]
     assert models["evidence"].rules != models["first"].rules
+    assert models["separating"].rules != models["evidence"].rules
+
+
+# Separation: a surprise that no remembered reason separates is left unexplained
+
+
+def _instance(x: int, moved: bool) -> tuple[Observation, Observation]:
+    before = _wall(x, floor=True)
+    return before, _turn_right(before) if moved else before
+
+
+def _experience(instances: list[tuple[int, bool]]) -> Experience:
+    experience = Experience()
+    for x, moved in instances:
+        before, after = _instance(x, moved)
+        experience.record(before, "RIGHT", after)
+    return experience
+
+
+SURPRISED_AT = _instance(170, moved=False)
+"""At x = 170 the red wall does not move: MOVES_LEFT is surprised."""
+
+
+def _surprised(instances: list[tuple[int, bool]], separation: int | None) -> tuple[Learner, list[str]]:
+    """A learner that remembers ``instances`` of RIGHT, then meets :data:`SURPRISED_AT`."""
+    memory = RuleMemory([MOVES_LEFT])
+    learner = Learner(
+        memory, DEFAULT_PRIORITY, next_rule_id=2, experience=_experience(instances), separation=separation
+    )
+    before, after = SURPRISED_AT
+    outcome = learner.learn(0, before, "RIGHT", after, memory.select("RIGHT", before))
+    return learner, [type(event).__name__ for event in outcome.events]
+
+
+MIXED = [(150, True), (180, True), (200, True), (220, True), (260, True)]
+"""Successes on both sides of x = 170: nothing tells the surprise apart but ``(RedWall, x!=, 170)``."""
+
+
+def test_a_surprise_no_reason_separates_is_left_unexplained_only_with_separation():
+    learner, events = _surprised(MIXED, separation=5)
+    assert events == ["Surprise", "SurpriseUnexplained"]
+    assert list(learner.memory) == [MOVES_LEFT]
+    assert learner.counts["unexplained"] == 1 and learner.counts["splits"] == 0
+    learner, events = _surprised(MIXED, separation=None)
+    assert events[:2] == ["Surprise", "RuleSplit"]
+    assert learner.memory.get("1").conditions != MOVES_LEFT.conditions
+
+
+def test_a_reason_that_separates_still_splits_and_too_little_evidence_splits_as_the_paper_does():
+    separable = [(40, False), (60, False), (80, False), (230, True), (260, True), (290, True), (300, True)]
+    for instances in (separable, MIXED[:3]):
+        learner, events = _surprised(instances, separation=5)
+        assert events[:2] == ["Surprise", "RuleSplit"]
+        assert learner.counts["splits"] == 1
+
+
+def test_separation_needs_at_least_one_instance():
+    with pytest.raises(ModelError, match="separation"):
+        Learner(RuleMemory(), DEFAULT_PRIORITY, separation=0)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(st.tuples(st.integers(20, 320), st.booleans()), max_size=12), st.integers(1, 8))
+def test_with_separation_a_surprise_splits_as_without_or_is_inseparable_and_changes_nothing(instances, least):
+    learner, events = _surprised(instances, separation=least)
+    plain, plain_events = _surprised(instances, separation=None)
+    if events == plain_events:
+        assert list(learner.memory) == list(plain.memory)
+        return
+    assert events == ["Surprise", "SurpriseUnexplained"] and plain_events[1] == "RuleSplit"
+    assert list(learner.memory) == [MOVES_LEFT]
+    assert inseparable(MOVES_LEFT, SURPRISED_AT[0], DEFAULT_PRIORITY, EXACT, _experience(instances), least)
+
+
+def test_the_choices_of_the_cli_are_the_agents_and_a_bad_one_exits_2():
+    import argparse
+
+    from sbl_engine.cli.arguments import REASONS as CLI_REASONS
+    from sbl_engine.cli.learn import register
+
+    assert set(CLI_REASONS) == set(REASONS) and CLI_REASONS[0] == "evidence"
+    with pytest.raises(ModelError, match="reasons"):
+        Agent(SymbolicWorld(pose=(1, 3, 0)), seed=3, reasons="last")
+    parser = argparse.ArgumentParser()
+    register(parser.add_subparsers())
+    assert parser.parse_args(["learn"]).reasons == "evidence"
+    assert parser.parse_args(["learn", "--reasons", "separating"]).reasons == "separating"
+    result = subprocess.run(
+        [sys.executable, "-m", "sbl_engine.cli", "plan", "--model", "m.yaml", "--reasons", "last"],
+        capture_output=True,
+        text=True,
+    )
+    assert result.returncode == 2
+    assert "--reasons" in result.stderr and "Traceback" not in result.stderr

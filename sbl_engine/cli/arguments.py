@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-__all__ = ["EXPLORE_BY", "UNTIL", "add_explore_by", "count", "positive", "share"]
+__all__ = ["EXPLORE_BY", "REASONS", "UNTIL", "add_explore_by", "add_reasons", "count", "positive", "share"]
 
 UNTIL = ("plan", "seen")
 """``--until``'s choices (``sbl learn``, ``sbl plan``): the goal is reached only by a plan, or when first seen."""
@@ -21,6 +21,22 @@ def add_explore_by(parser: argparse.ArgumentParser, resumed: str = "") -> None:
         default=EXPLORE_BY[0],
         help="what exploration draws equally often while a goal stands: every group of actions with alike "
         "learned effects (default) or every action, as the paper's robot" + resumed,
+    )
+
+
+REASONS = ("evidence", "separating", "first")
+"""``--reasons``' choices, the default first: ``Agent(reasons=...)`` (:mod:`sbl_engine.learner.evidence`)."""
+
+
+def add_reasons(parser: argparse.ArgumentParser, resumed: str = "") -> None:
+    """Add ``--reasons`` (``sbl learn``, ``sbl plan``); ``resumed`` ends its help."""
+    parser.add_argument(
+        "--reasons",
+        choices=REASONS,
+        default=REASONS[0],
+        help="how splitting and refinement choose their reason: the one the remembered instances support best "
+        "(default); the same, but a surprise it does not separate from the rule's successes is left "
+        "unexplained (separating); or the first in priority order, as the paper's learner (first)" + resumed,
     )
 
 

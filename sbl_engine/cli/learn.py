@@ -19,7 +19,12 @@ stops at the first sighting, by plan or not, which is the paper's trial.
 While a goal stands, exploration draws every group of actions with alike
 learned effects equally often (``--explore-by effect``, the default;
 :mod:`sbl_engine.learner.effects`) or every action (``--explore-by action``,
-the paper's robot); a resumed run needs the same again.
+the paper's robot); a resumed run needs the same again. ``--reasons`` says how
+splitting and refinement choose their reason: the one the remembered instances
+support best (``evidence``, the default), the same but leaving unexplained a
+surprise it does not separate (``separating``; measured in session 20 and not made
+the default, ``docs/algorithm.md``), or the paper's first in priority order
+(``first``); a resumed run needs the same again.
 Live progress is printed one line an event (rules created, split and
 refined, surprises, plans, the goal), in the spirit of the paper's Fig. 4,
 then a summary; ``--json`` prints instead, as the last line, one JSON
@@ -57,7 +62,7 @@ from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
 
-from .arguments import UNTIL, add_explore_by, count, positive, share
+from .arguments import UNTIL, add_explore_by, add_reasons, count, positive, share
 
 if TYPE_CHECKING:
     from sbl_engine.learner.branching import Branching
@@ -142,6 +147,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "or when it is first seen, by plan or not (the paper's trial)",
     )
     add_explore_by(parser, " (give it again with --resume)")
+    add_reasons(parser, " (give it again with --resume)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.add_argument(
         "--branching",
@@ -243,6 +249,7 @@ def learn(args: argparse.Namespace) -> int:
             forgetting=forgetting,  # type: ignore[arg-type]
             reach_by_plan=args.until == "plan",
             explore_by=args.explore_by,
+            reasons=args.reasons,
         )
         checkpointer.save(result.model(), result.actions)
     summary = result.summary()

@@ -14,7 +14,7 @@ so the agent first looks again. It is given the goal scene at once, plans,
 follows the plan and, when a prediction fails, learns from the surprise and
 plans again, until a plan reaches the goal or after ``--max-actions``: seen
 without a plan, the goal stays (``--until plan``, the default); ``--until seen``
-stops at the first sighting, however it came about. ``--explore-by`` is
+stops at the first sighting, however it came about. ``--explore-by`` and ``--reasons`` are
 ``sbl learn``'s.
 
 Live lines as ``sbl demo`` prints them, then a summary; ``--json`` prints
@@ -36,7 +36,7 @@ from pathlib import Path
 
 from sbl_rules import SblError
 
-from .arguments import UNTIL, add_explore_by, count
+from .arguments import UNTIL, add_explore_by, add_reasons, count
 
 __all__ = ["MAX_ACTIONS", "plan", "register"]
 
@@ -80,6 +80,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "or when it is first seen, by plan or not",
     )
     add_explore_by(parser)
+    add_reasons(parser)
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.add_argument("--out", metavar="MODEL", help="save the model learned on (.yaml, .json or .sbl)")
     parser.set_defaults(handler=plan)
@@ -117,6 +118,7 @@ def plan(args: argparse.Namespace) -> int:
         on_event=None if args.json else ProgressPrinter(sys.stdout),
         reach_by_plan=args.until == "plan",
         explore_by=args.explore_by,
+        reasons=args.reasons,
     )
     if args.out is not None:
         save_model(result.agent.to_model(), Path(args.out))

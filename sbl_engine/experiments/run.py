@@ -302,6 +302,7 @@ def run_learning(
     forgetting: Forgetting | None = None,
     reach_by_plan: bool = False,
     explore_by: str = "effect",
+    reasons: str = "evidence",
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -354,6 +355,9 @@ def run_learning(
             :mod:`sbl_engine.learner.effects`): ``"effect"`` (default, the robot's), every group of actions
             with alike remembered effects, so that set A's two drives get half of the draws rather than
             a third; ``"action"``, every action, as the paper's robot. A continued run must be given the same.
+        reasons: how splitting and refinement choose their reason (``Agent(reasons=...)``,
+            :mod:`sbl_engine.learner.evidence`): ``"evidence"`` (default), ``"separating"`` or the paper's
+            ``"first"``. A continued run must be given the same.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -378,6 +382,7 @@ def run_learning(
     settings: dict[str, object] = {
         "exploration": "random" if chosen.selection == "random" else "biased",
         "explore_by": explore_by,
+        "reasons": reasons,
         "operator": operator,
         "significance": robot_significance(robot),
     }

@@ -69,8 +69,11 @@ from .surprise import EXACT, Significance
 
 __all__ = ["EXPLORE_BY", "FAILED_TRANSITIONS", "PRIORITY_LEARNING", "REASONS", "Agent", "Subscriber"]
 
-REASONS = ("evidence", "first")
+REASONS = ("evidence", "separating", "first")
 """How splitting and refinement may choose their reason (:mod:`.evidence`)."""
+
+SEPARATION = Branching().min_evidence
+"""With ``reasons="separating"``, the fewest remembered instances on which a reason must separate."""
 
 PRIORITY_LEARNING = ("operator", "action")
 """How the learner may learn creation's operator order (:mod:`.priority`): one order, or one an action."""
@@ -112,8 +115,11 @@ class Agent:
         detour: how many exploratory actions it then takes before planning again.
         significance: the smallest differences surprise analysis notices (none by default).
         reasons: how splitting and refinement choose their reason: ``"evidence"`` (default), the one
-            the last :data:`~.evidence.CAPACITY` instances support best, or ``"first"``, the paper's
-            first in priority order (:mod:`.evidence`).
+            the last :data:`~.evidence.CAPACITY` instances support best; ``"separating"``, the same,
+            but a surprise is left unexplained when that reason separates the rule's successes
+            from its failures no better than their most common outcome, over at least
+            :data:`SEPARATION` remembered instances (:func:`~.branching.inseparable`); or
+            ``"first"``, the paper's first in priority order (:mod:`.evidence`).
         branching: where no reason explains a surprise, the rule carries alternative
             predictions with their counts instead (:mod:`.branching`, section VIII); ``None``
             (default) is the paper's learner. Not saved: give it again to :meth:`resume`.
@@ -198,8 +204,9 @@ class Agent:
             verify=verify,
             semantic_duplicates=semantic_duplicates,
             significance=significance,
-            experience=Experience() if reasons == "evidence" else None,
+            experience=Experience() if reasons != "first" else None,
             branching=branching,
+            separation=SEPARATION if reasons == "separating" else None,
             operators=OperatorRecord(per_action=priority_learning == "action") if priority_learning else None,
             feature_abstraction=feature_abstraction,
             counting=success_rates,

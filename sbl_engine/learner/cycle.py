@@ -27,7 +27,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-from sbl_rules import Clause, Observation, Rule
+from sbl_rules import Clause, ModelError, Observation, Rule
 from sbl_rules.ops import Op
 
 from .abstraction import abstract_pair
@@ -84,6 +84,10 @@ class Learner:
             its instance in it.
         branching: make a rule probabilistic where no reason explains its surprise
             (:mod:`.branching`); ``None`` (default) leaves it unexplained, as the paper does.
+        separation: with ``experience``, leave a surprise unexplained when the reason the
+            experience supports best does not separate the rule's successes from its failures
+            (:func:`~.branching.inseparable`) over at least this many remembered instances of its
+            region; ``None`` (default) splits or refines on that reason all the same.
         operators: per operator, the validations and surprises of the rules it made; when given,
             creation orders ``priority`` by them (:mod:`.priority`), else it uses ``priority`` as given.
         feature_abstraction: after each cycle, give a feature no rule of the action names yet the
@@ -108,6 +112,7 @@ class Learner:
         significance: Significance = EXACT,
         experience: Experience | None = None,
         branching: Branching | None = None,
+        separation: int | None = None,
         operators: OperatorRecord | None = None,
         feature_abstraction: bool = False,
         counting: bool = False,
@@ -115,6 +120,9 @@ class Learner:
     ) -> None:
         self.memory = memory
         self.branching = branching
+        if separation is not None and separation < 1:
+            raise ModelError("separation must be at least 1 remembered instance")
+        self.separation = separation
         self.operators = operators
         self.feature_abstraction = feature_abstraction
         self.transferred = 0
@@ -235,9 +243,13 @@ class Learner:
 
     def _inseparable(self, rule: Rule, before: Observation) -> bool:
         branching = self.branching
-        if branching is None or not branching.evidence:
+        if branching is not None and branching.evidence:
+            least = branching.min_evidence
+        elif self.separation is not None:
+            least = self.separation
+        else:
             return False
-        return inseparable(rule, before, self.priority, self.significance, self.experience, branching.min_evidence)
+        return inseparable(rule, before, self.priority, self.significance, self.experience, least)
 
     def _unexplained(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
         """No reason explains the surprise: with branching on (or for a rule that is probabilistic
