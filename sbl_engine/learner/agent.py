@@ -67,7 +67,7 @@ from .priority import OperatorRecord
 from .state import COUNTED, Counters, LearnerState, generator, generator_fields
 from .surprise import EXACT, Significance
 
-__all__ = ["EXPLORE_BY", "FAILED_TRANSITIONS", "PRIORITY_LEARNING", "REASONS", "Agent", "Subscriber"]
+__all__ = ["EXPLORE_BY", "FAILED_TRANSITIONS", "PRIORITY_LEARNING", "REASONS", "SEPARATION", "Agent", "Subscriber"]
 
 REASONS = ("evidence", "separating", "first")
 """How splitting and refinement may choose their reason (:mod:`.evidence`)."""
