@@ -15,7 +15,7 @@ Usage::
 
     python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
         [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
-        [--explore-by effect|action] [--support SHARE] [--reasons evidence|separating|first]
+        [--explore-by effect|action] [--support SHARE] [--reasons evidence|separating|first] [--budget N]
         [--at-least INCHES]
 
 ``--json`` prints one JSON object (the arguments, every run and the summary) instead of the
@@ -52,7 +52,7 @@ from typing import Any  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sbl_engine.cli.arguments import EXPLORE_BY, REASONS, share  # noqa: E402
+from sbl_engine.cli.arguments import EXPLORE_BY, REASONS, positive, share  # noqa: E402
 from sbl_engine.experiments.presets import preset  # noqa: E402
 from sbl_engine.experiments.run import ROBOT_PLANNER, environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
@@ -79,6 +79,7 @@ class Target:
     explore_by: str = EXPLORE_BY[0]
     support: float = ROBOT_PLANNER.support
     reasons: str = REASONS[0]
+    budget: int = ROBOT_PLANNER.budget
 
 
 DEFAULT = Target()
@@ -119,7 +120,7 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         reach_by_plan=True,
         checkpoint=at_assignment,
         explore_by=target.explore_by,
-        planner=replace(ROBOT_PLANNER, support=target.support),
+        planner=replace(ROBOT_PLANNER, support=target.support, budget=target.budget),
         reasons=target.reasons,
     )
     if target.goal_after == 0:
@@ -248,6 +249,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
         + (f" --explore-by {target.explore_by}" if target.explore_by != DEFAULT.explore_by else "")
         + (f" --support {target.support:g}" if target.support != DEFAULT.support else "")
         + (f" --reasons {target.reasons}" if target.reasons != DEFAULT.reasons else "")
+        + (f" --budget {target.budget}" if target.budget != DEFAULT.budget else "")
         + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
@@ -362,6 +364,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         default=DEFAULT.reasons,
         help="sbl learn's --reasons: how splitting and refinement choose their reason (default: evidence)",
     )
+    parser.add_argument(
+        "--budget",
+        type=positive,
+        default=DEFAULT.budget,
+        metavar="N",
+        help=f"sbl learn's --budget: the most nodes a plan search expands (default: {DEFAULT.budget})",
+    )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
     parser.add_argument(
@@ -384,6 +393,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args.explore_by,
         args.support,
         args.reasons,
+        args.budget,
     )
     try:
         data = report(target, args.seeds, args.workers, args.at_least)

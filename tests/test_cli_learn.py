@@ -2,6 +2,7 @@
 
 import io
 import json
+from dataclasses import replace
 
 import pytest
 
@@ -99,6 +100,8 @@ def test_interactive_enter_confirms_the_recommended_action(monkeypatch, capsys):
         (["--seed", "x"], "expected a whole number"),
         (["--combinations", "0"], "expected a whole number 1 or more"),
         (["--combinations", "x"], "expected a whole number 1 or more"),
+        (["--budget", "0"], "expected a whole number 1 or more"),
+        (["--budget", "many"], "expected a whole number 1 or more"),
         (["--goal", "(OBJ1, %, 0)", "--goal-scene", "red-blue"], "not allowed with argument"),
     ],
 )
@@ -132,6 +135,7 @@ def test_combinations_defaults_to_the_robots_planner():
 
     from sbl_engine.cli.learn import register, robot_planner
     from sbl_engine.experiments.run import ROBOT_PLANNER
+    from sbl_engine.planning.planner import DEFAULT_SETTINGS
 
     parser = argparse.ArgumentParser()
     register(parser.add_subparsers())
@@ -143,3 +147,5 @@ def test_combinations_defaults_to_the_robots_planner():
     for bad in ("1.5", "-0.1", "half"):
         with pytest.raises(SystemExit):
             parser.parse_args(["learn", "--support", bad])
+    assert robot_planner(parser.parse_args(["learn", "--budget", "1200"])) == replace(ROBOT_PLANNER, budget=1200)
+    assert ROBOT_PLANNER.budget == DEFAULT_SETTINGS.budget, "--help names the engine's budget as the default"

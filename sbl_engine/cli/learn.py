@@ -45,7 +45,8 @@ would have ended without stopping. ``--branching`` turns on probabilistic rules
 may come true (1, the robot's default: as they last came true). ``--support SHARE`` is the least share
 of the remembered instances, where an abstract rule's conditions held, that saw its transition, for the
 planner to hope for it (0, the default: every abstract rule, as the paper's planner; measured at 0.5 in
-session 19 and not made the default, ``docs/algorithm.md``).
+session 19 and not made the default, ``docs/algorithm.md``). ``--budget N`` bounds each plan search at N
+expanded nodes (600, the default).
 ``--learn-priority`` (``action``, the default, or ``operator``) lets the learner adapt creation's operator
 order from the surprises of each operator's rules (:mod:`sbl_engine.learner.priority`);
 the summary then names the order each action ended with (``creation_priority``
@@ -75,7 +76,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     """Add ``learn`` to the ``sbl`` parser."""
     from sbl_engine.experiments.checkpoint import DEFAULT_EVERY
     from sbl_engine.experiments.presets import PRESETS
-    from sbl_engine.planning.planner import MAGNITUDES
+    from sbl_engine.planning.planner import DEFAULT_SETTINGS, MAGNITUDES
     from sbl_engine.planning.prediction import MAX_COMBINATIONS
 
     parser = subparsers.add_parser(
@@ -138,6 +139,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         metavar="SHARE",
         help="the least share of the remembered instances, where an abstract rule's conditions held, that saw "
         "its transition, for the planner to hope for it (default: 0, every abstract rule, as the paper's planner)",
+    )
+    parser.add_argument(
+        "--budget",
+        type=positive,
+        default=None,
+        metavar="N",
+        help=f"the most nodes one plan search expands before it gives up (default: {DEFAULT_SETTINGS.budget})",
     )
     parser.add_argument(
         "--until",
@@ -309,11 +317,12 @@ def _print_summary(summary: dict[str, object], out: str | None) -> None:
 
 def robot_planner(args: argparse.Namespace) -> PlannerSettings:
     """The robot's planner (:data:`~sbl_engine.experiments.run.ROBOT_PLANNER`) with ``--magnitudes``,
-    ``--combinations`` and ``--support`` applied."""
+    ``--combinations``, ``--support`` and ``--budget`` applied."""
     from dataclasses import replace
 
     from sbl_engine.experiments.run import ROBOT_PLANNER
 
     combinations = ROBOT_PLANNER.combinations if args.combinations is None else args.combinations
     support = ROBOT_PLANNER.support if args.support is None else args.support
-    return replace(ROBOT_PLANNER, magnitudes=args.magnitudes, combinations=combinations, support=support)
+    budget = ROBOT_PLANNER.budget if args.budget is None else args.budget
+    return replace(ROBOT_PLANNER, magnitudes=args.magnitudes, combinations=combinations, support=support, budget=budget)
