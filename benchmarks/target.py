@@ -16,7 +16,7 @@ Usage::
     python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
         [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
         [--explore-by effect|action] [--support SHARE] [--reasons evidence|separating|first] [--budget N]
-        [--at-least INCHES]
+        [--branching] [--at-least INCHES]
 
 ``--json`` prints one JSON object (the arguments, every run and the summary) instead of the
 table; ``--save FILE`` also writes it (atomically). Progress goes to standard error. The table
@@ -56,6 +56,7 @@ from sbl_engine.cli.arguments import EXPLORE_BY, REASONS, positive, share  # noq
 from sbl_engine.experiments.presets import preset  # noqa: E402
 from sbl_engine.experiments.run import ROBOT_PLANNER, environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
+from sbl_engine.learner.branching import Branching  # noqa: E402
 from sbl_engine.robot import load_world  # noqa: E402
 from sbl_rules import SblError, WorldModel  # noqa: E402
 from sbl_rules.io.atomic import atomic_write  # noqa: E402
@@ -80,6 +81,7 @@ class Target:
     support: float = ROBOT_PLANNER.support
     reasons: str = REASONS[0]
     budget: int = ROBOT_PLANNER.budget
+    branching: bool = False
 
 
 DEFAULT = Target()
@@ -122,6 +124,7 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         explore_by=target.explore_by,
         planner=replace(ROBOT_PLANNER, support=target.support, budget=target.budget),
         reasons=target.reasons,
+        branching=Branching() if target.branching else None,
     )
     if target.goal_after == 0:
         start = environment_for(target.world, preset(target.preset), seed).pose
@@ -250,6 +253,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
         + (f" --support {target.support:g}" if target.support != DEFAULT.support else "")
         + (f" --reasons {target.reasons}" if target.reasons != DEFAULT.reasons else "")
         + (f" --budget {target.budget}" if target.budget != DEFAULT.budget else "")
+        + (" --branching" if target.branching else "")
         + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
@@ -371,6 +375,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         metavar="N",
         help=f"sbl learn's --budget: the most nodes a plan search expands (default: {DEFAULT.budget})",
     )
+    parser.add_argument(
+        "--branching",
+        action="store_true",
+        help="sbl learn's --branching: probabilistic rules where no reason separates a surprise (section VIII)",
+    )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
     parser.add_argument(
@@ -394,6 +403,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args.support,
         args.reasons,
         args.budget,
+        args.branching,
     )
     try:
         data = report(target, args.seeds, args.workers, args.at_least)

@@ -41,14 +41,18 @@ def run(seed, reached=True, at=70, seen=0, distance=20.0):
 
 def test_a_seed_runs_as_sbl_learn_json_runs_it(capsys):
     """The same figures as ``sbl learn --json`` with ``--explore-by``, ``--support``, ``--reasons`` and
-    ``--budget`` set (noting where the robot was when the goal was given changes nothing), and each of them
-    reaches the run: in 80 actions seed 330 reaches the goal at 74 by effect and not by action, and is surprised 53 times
-    rather than 37 with the paper's planner (``--support 0``); seed 303 is surprised 28 times rather than
-    32 with ``--reasons evidence``, and reaches the goal at 72 with a budget of 600 nodes a search, not within
-    80 actions with 300."""
+    ``--budget`` set (noting where the robot was when the goal was given changes nothing), and each of them,
+    and ``--branching``, reaches the run: in 80 actions seed 330 reaches the goal at 74 by effect and not by
+    action, and is surprised 53 times rather than 37 with the paper's planner (``--support 0``); seed 303
+    is surprised 54 times with ``--reasons separating`` and 49 with ``evidence``, reaches the goal at 72 with
+    a budget of 600 nodes a search and not within 80 actions with 300, and is surprised 49 times with
+    branching."""
     chosen = {"explore_by": "action", "support": 0.5, "reasons": "separating", "budget": 300}
     options = ["--explore-by", "action", "--support", "0.5", "--reasons", "separating", "--budget", "300"]
-    flips = {330: ({"explore_by": "effect"}, {"support": 0.0}), 303: ({"reasons": "evidence"}, {"budget": 600})}
+    flips = {
+        330: ({"explore_by": "effect"}, {"support": 0.0}),
+        303: ({"reasons": "evidence"}, {"budget": 600}, {"branching": True}),
+    }
     for seed, changes in flips.items():
         argv = ["learn", "--world", "box", "--preset", "A", "--seed", str(seed), "--goal-scene", "red-blue"]
         assert sbl([*argv, "--goal-after", "60", "--max-actions", "80", *options, "--json"]) == 0
@@ -125,6 +129,7 @@ def test_fewer_than_ten_seeds_are_not_judged():
     assert "--max-actions 400 --support 0.5`" in markdown([run(0)], Target(support=0.5))
     assert "--max-actions 400 --reasons separating`" in markdown([run(0)], Target(reasons="separating"))
     assert "--max-actions 400 --budget 1200`" in markdown([run(0)], Target(budget=1200))
+    assert "--max-actions 400 --branching`" in markdown([run(0)], Target(branching=True))
 
 
 def test_the_table_puts_each_seed_in_its_column():
