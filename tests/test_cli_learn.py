@@ -133,7 +133,8 @@ def test_bad_requests_exit_2_with_one_message(argv, message, capsys, tmp_path, m
 def test_combinations_defaults_to_the_robots_planner():
     import argparse
 
-    from sbl_engine.cli.learn import register, robot_planner
+    from sbl_engine.cli.arguments import robot_planner
+    from sbl_engine.cli.learn import register
     from sbl_engine.experiments.run import ROBOT_PLANNER
     from sbl_engine.planning.planner import DEFAULT_SETTINGS
 

@@ -80,3 +80,37 @@ def test_missing_arguments_exit_2(model_file):
     with pytest.raises(SystemExit) as stopped:
         main(["plan", "--model", str(model_file)])
     assert stopped.value.code == 2
+
+
+def test_the_planner_options_of_learn_reach_the_run(model_file, monkeypatch, capsys):
+    """``--magnitudes``, ``--combinations``, ``--support`` and ``--budget`` are ``sbl learn``'s: given, they
+    set the robot's planner of the run; left out, the run plans with the robot's planner."""
+    from dataclasses import replace
+
+    import sbl_engine.experiments.run as run
+
+    given = []
+
+    def recording(**settings):
+        given.append(settings["planner"])
+        return run_learning(**settings)
+
+    monkeypatch.setattr(run, "run_learning", recording)
+    argv = ["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--max-actions", "1", "--json"]
+    main(argv)
+    options = ["--magnitudes", "nearest", "--combinations", "2", "--support", "0.5", "--budget", "50"]
+    main([*argv, *options])
+    capsys.readouterr()
+    wanted = replace(run.ROBOT_PLANNER, magnitudes="nearest", combinations=2, support=0.5, budget=50)
+    assert given == [run.ROBOT_PLANNER, wanted]
+
+
+@pytest.mark.parametrize(
+    "bad", [["--budget", "0"], ["--support", "1.5"], ["--combinations", "x"], ["--magnitudes", "no"]]
+)
+def test_bad_planner_options_exit_2_without_a_traceback(model_file, bad, capsys):
+    with pytest.raises(SystemExit) as stopped:
+        main(["plan", "--model", str(model_file), "--goal-scene", "red-blue", *bad])
+    assert stopped.value.code == 2
+    err = capsys.readouterr().err
+    assert bad[0] in err and "Traceback" not in err

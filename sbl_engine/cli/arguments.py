@@ -1,10 +1,25 @@
-"""Argument types shared by the sub-commands, so that each refuses bad input the same way."""
+"""Arguments shared by the sub-commands, so that each takes them, and refuses bad input, the same way."""
 
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
-__all__ = ["EXPLORE_BY", "REASONS", "UNTIL", "add_explore_by", "add_reasons", "count", "positive", "share"]
+if TYPE_CHECKING:
+    from sbl_engine.planning.planner import PlannerSettings
+
+__all__ = [
+    "EXPLORE_BY",
+    "REASONS",
+    "UNTIL",
+    "add_explore_by",
+    "add_planner",
+    "add_reasons",
+    "count",
+    "positive",
+    "robot_planner",
+    "share",
+]
 
 UNTIL = ("plan", "seen")
 """``--until``'s choices (``sbl learn``, ``sbl plan``): the goal is reached only by a plan, or when first seen."""
@@ -38,6 +53,58 @@ def add_reasons(parser: argparse.ArgumentParser, resumed: str = "") -> None:
         "(default); the same, but a surprise it does not separate from the rule's successes is left "
         "unexplained (separating); or the first in priority order, as the paper's learner (first)" + resumed,
     )
+
+
+def add_planner(parser: argparse.ArgumentParser) -> None:
+    """Add the planner's options (``sbl learn``, ``sbl plan``): ``--magnitudes``, ``--combinations``,
+    ``--support`` and ``--budget``; :func:`robot_planner` reads them. Each defaults to the robot's planner."""
+    from sbl_engine.planning.planner import DEFAULT_SETTINGS, MAGNITUDES
+    from sbl_engine.planning.prediction import MAX_COMBINATIONS
+
+    parser.add_argument(
+        "--magnitudes",
+        choices=MAGNITUDES,
+        default="feature",
+        help="where the planner's forecasts take magnitudes from: for each feature, the remembered instance "
+        "in which it looked most like it does now (feature, the default); the remembered instance most like "
+        "the whole state (nearest); or each rule's last success (last, the paper's record)",
+    )
+    parser.add_argument(
+        "--combinations",
+        type=positive,
+        default=None,
+        metavar="N",
+        help="how many ways the matching rules of an action may come true together in the planner's "
+        f"forecasts (default: the robot planner's 1, as they last came true; the engine's is {MAX_COMBINATIONS})",
+    )
+    parser.add_argument(
+        "--support",
+        type=share,
+        default=None,
+        metavar="SHARE",
+        help="the least share of the remembered instances, where an abstract rule's conditions held, that saw "
+        "its transition, for the planner to hope for it (default: 0, every abstract rule, as the paper's planner)",
+    )
+    parser.add_argument(
+        "--budget",
+        type=positive,
+        default=None,
+        metavar="N",
+        help=f"the most nodes one plan search expands before it gives up (default: {DEFAULT_SETTINGS.budget})",
+    )
+
+
+def robot_planner(args: argparse.Namespace) -> PlannerSettings:
+    """The robot's planner (:data:`~sbl_engine.experiments.run.ROBOT_PLANNER`) with the options of
+    :func:`add_planner` applied."""
+    from dataclasses import replace
+
+    from sbl_engine.experiments.run import ROBOT_PLANNER
+
+    combinations = ROBOT_PLANNER.combinations if args.combinations is None else args.combinations
+    support = ROBOT_PLANNER.support if args.support is None else args.support
+    budget = ROBOT_PLANNER.budget if args.budget is None else args.budget
+    return replace(ROBOT_PLANNER, magnitudes=args.magnitudes, combinations=combinations, support=support, budget=budget)
 
 
 def count(text: str) -> int:

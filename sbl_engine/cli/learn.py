@@ -63,11 +63,10 @@ from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
 
-from .arguments import UNTIL, add_explore_by, add_reasons, count, positive, share
+from .arguments import UNTIL, add_explore_by, add_planner, add_reasons, count, robot_planner
 
 if TYPE_CHECKING:
     from sbl_engine.learner.branching import Branching
-    from sbl_engine.planning.planner import PlannerSettings
 
 __all__ = ["learn", "register"]
 
@@ -76,8 +75,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     """Add ``learn`` to the ``sbl`` parser."""
     from sbl_engine.experiments.checkpoint import DEFAULT_EVERY
     from sbl_engine.experiments.presets import PRESETS
-    from sbl_engine.planning.planner import DEFAULT_SETTINGS, MAGNITUDES
-    from sbl_engine.planning.prediction import MAX_COMBINATIONS
 
     parser = subparsers.add_parser(
         "learn",
@@ -116,37 +113,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     )
     parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model, exactly where it stopped")
     parser.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")
-    parser.add_argument(
-        "--magnitudes",
-        choices=MAGNITUDES,
-        default="feature",
-        help="where the planner's forecasts take magnitudes from: for each feature, the remembered instance "
-        "in which it looked most like it does now (feature, the default); the remembered instance most like "
-        "the whole state (nearest); or each rule's last success (last, the paper's record)",
-    )
-    parser.add_argument(
-        "--combinations",
-        type=positive,
-        default=None,
-        metavar="N",
-        help="how many ways the matching rules of an action may come true together in the planner's "
-        f"forecasts (default: the robot planner's 1, as they last came true; the engine's is {MAX_COMBINATIONS})",
-    )
-    parser.add_argument(
-        "--support",
-        type=share,
-        default=None,
-        metavar="SHARE",
-        help="the least share of the remembered instances, where an abstract rule's conditions held, that saw "
-        "its transition, for the planner to hope for it (default: 0, every abstract rule, as the paper's planner)",
-    )
-    parser.add_argument(
-        "--budget",
-        type=positive,
-        default=None,
-        metavar="N",
-        help=f"the most nodes one plan search expands before it gives up (default: {DEFAULT_SETTINGS.budget})",
-    )
+    add_planner(parser)
     parser.add_argument(
         "--until",
         choices=UNTIL,
@@ -313,16 +280,3 @@ def _print_summary(summary: dict[str, object], out: str | None) -> None:
         print(f"goal seen without a plan {summary['seen_by_chance']} time(s) before, and pursued on")
     if out is not None:
         print(f"model saved to {out}")
-
-
-def robot_planner(args: argparse.Namespace) -> PlannerSettings:
-    """The robot's planner (:data:`~sbl_engine.experiments.run.ROBOT_PLANNER`) with ``--magnitudes``,
-    ``--combinations``, ``--support`` and ``--budget`` applied."""
-    from dataclasses import replace
-
-    from sbl_engine.experiments.run import ROBOT_PLANNER
-
-    combinations = ROBOT_PLANNER.combinations if args.combinations is None else args.combinations
-    support = ROBOT_PLANNER.support if args.support is None else args.support
-    budget = ROBOT_PLANNER.budget if args.budget is None else args.budget
-    return replace(ROBOT_PLANNER, magnitudes=args.magnitudes, combinations=combinations, support=support, budget=budget)

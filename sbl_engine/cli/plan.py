@@ -15,7 +15,8 @@ follows the plan and, when a prediction fails, learns from the surprise and
 plans again, until a plan reaches the goal or after ``--max-actions``: seen
 without a plan, the goal stays (``--until plan``, the default); ``--until seen``
 stops at the first sighting, however it came about. ``--explore-by`` and ``--reasons`` are
-``sbl learn``'s.
+``sbl learn``'s, and so are the planner's options, ``--magnitudes``, ``--combinations``, ``--support``
+and ``--budget`` (each defaulting to the robot's planner, as there).
 
 Live lines as ``sbl demo`` prints them, then a summary; ``--json`` prints
 instead, as the last line of standard output, one JSON object with the keys
@@ -36,7 +37,7 @@ from pathlib import Path
 
 from sbl_rules import SblError
 
-from .arguments import UNTIL, add_explore_by, add_reasons, count
+from .arguments import UNTIL, add_explore_by, add_planner, add_reasons, count, robot_planner
 
 __all__ = ["MAX_ACTIONS", "plan", "register"]
 
@@ -79,6 +80,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         help="the goal is reached only by a plan (default; seen by chance it stays the goal) "
         "or when it is first seen, by plan or not",
     )
+    add_planner(parser)
     add_explore_by(parser)
     add_reasons(parser)
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
@@ -119,6 +121,7 @@ def plan(args: argparse.Namespace) -> int:
         reach_by_plan=args.until == "plan",
         explore_by=args.explore_by,
         reasons=args.reasons,
+        planner=robot_planner(args),
     )
     if args.out is not None:
         save_model(result.agent.to_model(), Path(args.out))
