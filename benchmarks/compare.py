@@ -77,24 +77,23 @@ def load(paths: Sequence[Path]) -> Side:
 
 
 def _is_run(run: dict[str, Any]) -> bool:
-    return isinstance(run.get("seed"), int) and all(key in run for key in (*SAME, "seed"))
+    return isinstance(run.get("seed"), int) and all(key in run for key in SAME)
 
 
 def compare(base: Side, other: Side) -> dict[str, Any]:
     """The comparison on the seeds both sides hold (see the module docstring)."""
     seeds = sorted(set(base.runs) & set(other.runs))
-    first = [base.runs[seed] for seed in seeds]
-    second = [other.runs[seed] for seed in seeds]
-    both = [(a, b) for a, b in zip(first, second, strict=True) if by_plan(a) and by_plan(b)]
+    pairs = [(base.runs[seed], other.runs[seed]) for seed in seeds]
+    both = [(a, b) for a, b in pairs if by_plan(a) and by_plan(b)]
     return {
         "seeds": len(seeds),
         "first_seed": seeds[0] if seeds else None,
         "last_seed": seeds[-1] if seeds else None,
-        "base": _figures(first, [a for a, _ in both]),
-        "other": _figures(second, [b for _, b in both]),
-        "gained": [b["seed"] for a, b in zip(first, second, strict=True) if by_plan(b) and not by_plan(a)],
-        "lost": [a["seed"] for a, b in zip(first, second, strict=True) if by_plan(a) and not by_plan(b)],
-        "same": sum(all(a[key] == b[key] for key in SAME) for a, b in zip(first, second, strict=True)),
+        "base": _figures([a for a, _ in pairs], [a for a, _ in both]),
+        "other": _figures([b for _, b in pairs], [b for _, b in both]),
+        "gained": [b["seed"] for a, b in pairs if by_plan(b) and not by_plan(a)],
+        "lost": [a["seed"] for a, b in pairs if by_plan(a) and not by_plan(b)],
+        "same": sum(all(a[key] == b[key] for key in SAME) for a, b in pairs),
         "sooner": sum(b["goal_at"] < a["goal_at"] for a, b in both),
         "later": sum(b["goal_at"] > a["goal_at"] for a, b in both),
         "differences": _differences(base.targets, other.targets),
