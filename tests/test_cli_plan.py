@@ -1,5 +1,7 @@
 """``sbl plan``: going on from a saved model to a goal scene, and its error contract."""
 
+import contextlib
+import io
 import json
 
 import pytest
@@ -114,3 +116,58 @@ def test_bad_planner_options_exit_2_without_a_traceback(model_file, bad, capsys)
     assert stopped.value.code == 2
     err = capsys.readouterr().err
     assert bad[0] in err and "Traceback" not in err
+
+
+def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, capsys):
+    """``--branching``, ``--learn-priority``, ``--success-rates`` and ``--forget`` are ``sbl learn``'s: given,
+    they reach the run; left out, the run learns on as the paper's learner."""
+    import sbl_engine.experiments.run as run
+    from sbl_engine.learner.branching import Branching
+    from sbl_engine.learner.forgetting import Forgetting
+
+    given = []
+
+    def recording(**settings):
+        given.append({name: settings[name] for name in SWITCHES})
+        return run_learning(**settings)
+
+    monkeypatch.setattr(run, "run_learning", recording)
+    argv = ["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--max-actions", "1", "--json"]
+    main(argv)
+    switches = ["--branching", "--learn-priority", "operator", "--success-rates", "--forget"]
+    main([*argv, *switches, "--forget-threshold", "0.2", "--forget-min-trials", "5"])
+    figures = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert given[0] == {"branching": None, "priority_learning": None, "success_rates": False, "forgetting": None}
+    assert given[1] == {
+        "branching": Branching(),
+        "priority_learning": "operator",
+        "success_rates": True,
+        "forgetting": Forgetting(threshold=0.2, min_trials=5),
+    }
+    assert set(figures["creation_priority"]) == set(load_model(model_file).actions)
+
+
+SWITCHES = ("branching", "priority_learning", "success_rates", "forgetting")
+
+
+def test_success_rates_go_on_counting_only_when_given_again(tmp_path):
+    """A model learned with ``--success-rates`` has every validation on some rule's record; ``sbl plan``
+    keeps that true only with the switch (without it the records stay as they were)."""
+    learned = tmp_path / "rates.yaml"
+    save_model(run_learning(seed=2, max_actions=30, success_rates=True).agent.to_model(), learned)
+    argv = ["plan", "--model", str(learned), "--goal-scene", "red-blue", "--max-actions", "45", "--json"]
+    for extra, counted in (([], False), (["--success-rates"], True)):
+        out = tmp_path / f"on{len(extra)}.yaml"
+        with contextlib.redirect_stdout(io.StringIO()):
+            main([*argv, *extra, "--out", str(out)])
+        model = load_model(out)
+        trials = sum(rule.trials for rule in model.rules if not rule.abstract)
+        assert model.learner.predictions > load_model(learned).learner.predictions
+        assert (trials == model.learner.predictions) is counted
+
+
+def test_forgetting_tuned_without_forget_exits_2_naming_sbl_plan(model_file, capsys):
+    status = main(["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--forget-threshold", "0.5"])
+    error = capsys.readouterr().err
+    assert status == 2 and "sbl plan: --forget-threshold and --forget-min-trials need --forget" in error
+    assert "Traceback" not in error

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import argparse
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from sbl_engine.planning.planner import PlannerSettings
@@ -12,10 +12,13 @@ __all__ = [
     "EXPLORE_BY",
     "REASONS",
     "UNTIL",
+    "add_beyond",
     "add_explore_by",
     "add_planner",
     "add_reasons",
+    "beyond",
     "count",
+    "creation_priority",
     "positive",
     "robot_planner",
     "share",
@@ -105,6 +108,85 @@ def robot_planner(args: argparse.Namespace) -> PlannerSettings:
     support = ROBOT_PLANNER.support if args.support is None else args.support
     budget = ROBOT_PLANNER.budget if args.budget is None else args.budget
     return replace(ROBOT_PLANNER, magnitudes=args.magnitudes, combinations=combinations, support=support, budget=budget)
+
+
+def add_beyond(parser: argparse.ArgumentParser, resumed: str = "") -> None:
+    """Add section VIII's switches (``sbl learn``, ``sbl plan``): ``--branching``, ``--learn-priority``,
+    ``--success-rates``, ``--forget`` and its tuning; :func:`beyond` reads them. ``resumed`` ends the help of
+    those a resumed run must be given again."""
+    from sbl_engine.learner.forgetting import Forgetting
+
+    default = Forgetting()
+    parser.add_argument(
+        "--branching",
+        action="store_true",
+        help="probabilistic rules where no reason explains a surprise" + resumed,
+    )
+    parser.add_argument(
+        "--learn-priority",
+        nargs="?",
+        const="action",
+        choices=("action", "operator"),
+        metavar="MODE",
+        help="learn creation's operator order from the surprises of each operator's rules (section VIII): "
+        "one order an action (MODE action, the default) or one for all (operator)",
+    )
+    parser.add_argument(
+        "--success-rates",
+        action="store_true",
+        help="count each rule's trials and successes (saved) and plan preferring reliable rules" + resumed,
+    )
+    parser.add_argument(
+        "--forget",
+        action="store_true",
+        help="forget rules whose success rate falls below --forget-threshold after --forget-min-trials trials"
+        + resumed,
+    )
+    parser.add_argument(
+        "--forget-threshold",
+        type=float,
+        metavar="R",
+        help=f"success rate below which a rule is forgotten (default: {default.threshold:g}; needs --forget)",
+    )
+    parser.add_argument(
+        "--forget-min-trials",
+        type=count,
+        metavar="N",
+        help=f"trials before a rule may be forgotten (default: {default.min_trials}; needs --forget)",
+    )
+
+
+def beyond(args: argparse.Namespace, command: str) -> dict[str, Any]:
+    """The keyword arguments of ``run_learning`` that the switches of :func:`add_beyond` give.
+
+    Raises:
+        SblError: tuning without ``--forget``, or a forgetting setting out of range, named for ``command``
+            (``sbl learn``); the command line exits 2.
+    """
+    from sbl_engine.learner.branching import Branching
+    from sbl_engine.learner.forgetting import Forgetting
+    from sbl_rules import SblError
+
+    tuned = args.forget_threshold is not None or args.forget_min_trials is not None
+    forgetting = None
+    if args.forget:
+        default = Forgetting()
+        threshold = default.threshold if args.forget_threshold is None else args.forget_threshold
+        min_trials = default.min_trials if args.forget_min_trials is None else args.forget_min_trials
+        forgetting = Forgetting(threshold=threshold, min_trials=min_trials)
+    elif tuned:
+        raise SblError(f"{command}: --forget-threshold and --forget-min-trials need --forget")
+    return {
+        "branching": Branching() if args.branching else None,
+        "priority_learning": args.learn_priority,
+        "success_rates": args.success_rates,
+        "forgetting": forgetting,
+    }
+
+
+def creation_priority(agent: Any) -> dict[str, str]:
+    """Each action's creation order of operators as the agent ended with it (``--learn-priority``'s summary)."""
+    return {action: " ".join(op.symbol for op in agent.creation_priority(action)) for action in agent.actions}
 
 
 def count(text: str) -> int:

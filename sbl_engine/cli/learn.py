@@ -59,14 +59,20 @@ import argparse
 import json
 import sys
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
 
-from .arguments import UNTIL, add_explore_by, add_planner, add_reasons, count, robot_planner
-
-if TYPE_CHECKING:
-    from sbl_engine.learner.branching import Branching
+from .arguments import (
+    UNTIL,
+    add_beyond,
+    add_explore_by,
+    add_planner,
+    add_reasons,
+    beyond,
+    count,
+    creation_priority,
+    robot_planner,
+)
 
 __all__ = ["learn", "register"]
 
@@ -124,65 +130,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     add_explore_by(parser, " (give it again with --resume)")
     add_reasons(parser, " (give it again with --resume)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
-    parser.add_argument(
-        "--branching",
-        action="store_true",
-        help="probabilistic rules where no reason explains a surprise (give it again with --resume)",
-    )
-    parser.add_argument(
-        "--learn-priority",
-        nargs="?",
-        const="action",
-        choices=("action", "operator"),
-        metavar="MODE",
-        help="learn creation's operator order from the surprises of each operator's rules (section VIII): "
-        "one order an action (MODE action, the default) or one for all (operator)",
-    )
-    _reliability_arguments(parser)
+    add_beyond(parser, " (give it again with --resume)")
     parser.set_defaults(handler=learn)
-
-
-def _reliability_arguments(parser: argparse.ArgumentParser) -> None:
-    """Issue 9's switches: success rates and forgetting (give them again with --resume)."""
-    from sbl_engine.learner.forgetting import Forgetting
-
-    default = Forgetting()
-    parser.add_argument(
-        "--success-rates",
-        action="store_true",
-        help="count each rule's trials and successes (saved) and plan preferring reliable rules",
-    )
-    parser.add_argument(
-        "--forget",
-        action="store_true",
-        help="forget rules whose success rate falls below --forget-threshold after --forget-min-trials trials",
-    )
-    parser.add_argument(
-        "--forget-threshold",
-        type=float,
-        metavar="R",
-        help=f"success rate below which a rule is forgotten (default: {default.threshold:g}; needs --forget)",
-    )
-    parser.add_argument(
-        "--forget-min-trials",
-        type=count,
-        metavar="N",
-        help=f"trials before a rule may be forgotten (default: {default.min_trials}; needs --forget)",
-    )
-
-
-def _forgetting(args: argparse.Namespace) -> object:
-    from sbl_engine.learner.forgetting import Forgetting
-
-    tuned = args.forget_threshold is not None or args.forget_min_trials is not None
-    if not args.forget:
-        if tuned:
-            raise SblError("sbl learn: --forget-threshold and --forget-min-trials need --forget")
-        return None
-    default = Forgetting()
-    threshold = default.threshold if args.forget_threshold is None else args.forget_threshold
-    min_trials = default.min_trials if args.forget_min_trials is None else args.forget_min_trials
-    return Forgetting(threshold=threshold, min_trials=min_trials)
 
 
 def learn(args: argparse.Namespace) -> int:
@@ -200,7 +149,7 @@ def learn(args: argparse.Namespace) -> int:
     if goal is None and args.goal_after:
         raise SblError("sbl learn: --goal-after needs --goal or --goal-scene")
     operator = _console() if args.interactive else None
-    forgetting = _forgetting(args)
+    switches = beyond(args, "sbl learn")
     from sbl_engine.reporting import ProgressPrinter
 
     on_event = None if args.json else ProgressPrinter(sys.stdout)
@@ -218,20 +167,15 @@ def learn(args: argparse.Namespace) -> int:
             continue_run=resume is not None,
             checkpoint=checkpointer,
             planner=robot_planner(args),
-            branching=_branching() if args.branching else None,
-            priority_learning=args.learn_priority,
-            success_rates=args.success_rates,
-            forgetting=forgetting,  # type: ignore[arg-type]
             reach_by_plan=args.until == "plan",
             explore_by=args.explore_by,
             reasons=args.reasons,
+            **switches,
         )
         checkpointer.save(result.model(), result.actions)
     summary = result.summary()
     if args.learn_priority is not None:
-        agent = result.agent
-        orders = {action: " ".join(op.symbol for op in agent.creation_priority(action)) for action in agent.actions}
-        summary["creation_priority"] = orders
+        summary["creation_priority"] = creation_priority(result.agent)
     if args.json:
         print(json.dumps(summary, sort_keys=True))
     else:
@@ -241,12 +185,6 @@ def learn(args: argparse.Namespace) -> int:
     saved = f"checkpoint saved to {args.out}" if args.out is not None else "nothing saved (no --out)"
     print(f"sbl learn: interrupted at action {result.actions}, {saved}", file=sys.stderr)
     return EXIT_STATUS[checkpointer.signal]
-
-
-def _branching() -> Branching:
-    from sbl_engine.learner.branching import Branching
-
-    return Branching()
 
 
 def _console() -> Callable[..., str]:

@@ -16,7 +16,11 @@ plans again, until a plan reaches the goal or after ``--max-actions``: seen
 without a plan, the goal stays (``--until plan``, the default); ``--until seen``
 stops at the first sighting, however it came about. ``--explore-by`` and ``--reasons`` are
 ``sbl learn``'s, and so are the planner's options, ``--magnitudes``, ``--combinations``, ``--support``
-and ``--budget`` (each defaulting to the robot's planner, as there).
+and ``--budget`` (each defaulting to the robot's planner, as there). Section VIII's switches are
+``sbl learn``'s too: ``--branching``, ``--learn-priority``, ``--success-rates`` and ``--forget`` (with
+``--forget-threshold``, ``--forget-min-trials``); like a resumed ``sbl learn``, a model learned with one
+needs it again here, or it is planned and learned on without it (its probabilistic rules and records
+kept as they are, no longer updated).
 
 Live lines as ``sbl demo`` prints them, then a summary; ``--json`` prints
 instead, as the last line of standard output, one JSON object with the keys
@@ -37,7 +41,17 @@ from pathlib import Path
 
 from sbl_rules import SblError
 
-from .arguments import UNTIL, add_explore_by, add_planner, add_reasons, count, robot_planner
+from .arguments import (
+    UNTIL,
+    add_beyond,
+    add_explore_by,
+    add_planner,
+    add_reasons,
+    beyond,
+    count,
+    creation_priority,
+    robot_planner,
+)
 
 __all__ = ["MAX_ACTIONS", "plan", "register"]
 
@@ -83,6 +97,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     add_planner(parser)
     add_explore_by(parser)
     add_reasons(parser)
+    add_beyond(parser, " (as the model was learned with)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.add_argument("--out", metavar="MODEL", help="save the model learned on (.yaml, .json or .sbl)")
     parser.set_defaults(handler=plan)
@@ -96,6 +111,7 @@ def plan(args: argparse.Namespace) -> int:
 
     if args.out is not None:
         format_of(args.out)
+    switches = beyond(args, "sbl plan")
     try:
         model = load_model(args.model)
     except SblError as error:
@@ -122,10 +138,13 @@ def plan(args: argparse.Namespace) -> int:
         explore_by=args.explore_by,
         reasons=args.reasons,
         planner=robot_planner(args),
+        **switches,
     )
     if args.out is not None:
         save_model(result.agent.to_model(), Path(args.out))
     summary = result.summary()
+    if args.learn_priority is not None:
+        summary["creation_priority"] = creation_priority(result.agent)
     if args.json:
         print(json.dumps(summary, sort_keys=True))
     else:
@@ -139,6 +158,9 @@ def _print_summary(summary: dict[str, object], actions: int, args: argparse.Name
         f"({summary['actions']} in all), {summary['predictions']} predictions, {summary['surprises']} surprises, "
         f"{summary['rules']} rules, {summary['seconds']} s"
     )
+    if "creation_priority" in summary:
+        orders = summary["creation_priority"].items()  # type: ignore[attr-defined]
+        print("creation priority learned: " + "; ".join(f"{action} {order}" for action, order in orders))
     if summary["reached_by_plan"]:
         print(f"goal {args.goal_scene} reached by a plan of {summary['plan_length']} action(s)")
     elif summary["goal_reached"]:
