@@ -16,7 +16,7 @@ Usage::
     python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
         [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
         [--explore-by effect|action] [--support SHARE] [--reasons evidence|separating|first] [--budget N]
-        [--branching] [--at-least INCHES]
+        [--branching] [--detour-ends-in-view] [--at-least INCHES]
 
 ``--json`` prints one JSON object (the arguments, every run and the summary) instead of the
 table; ``--save FILE`` also writes it (atomically). Progress goes to standard error. The table
@@ -82,6 +82,7 @@ class Target:
     reasons: str = REASONS[0]
     budget: int = ROBOT_PLANNER.budget
     branching: bool = False
+    detour_ends_in_view: bool = False
 
 
 DEFAULT = Target()
@@ -125,6 +126,7 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         planner=replace(ROBOT_PLANNER, support=target.support, budget=target.budget),
         reasons=target.reasons,
         branching=Branching() if target.branching else None,
+        detour_ends_in_view=target.detour_ends_in_view,
     )
     if target.goal_after == 0:
         start = environment_for(target.world, preset(target.preset), seed).pose
@@ -254,6 +256,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
         + (f" --reasons {target.reasons}" if target.reasons != DEFAULT.reasons else "")
         + (f" --budget {target.budget}" if target.budget != DEFAULT.budget else "")
         + (" --branching" if target.branching else "")
+        + (" --detour-ends-in-view" if target.detour_ends_in_view else "")
         + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
@@ -380,6 +383,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         action="store_true",
         help="sbl learn's --branching: probabilistic rules where no reason separates a surprise (section VIII)",
     )
+    parser.add_argument(
+        "--detour-ends-in-view",
+        action="store_true",
+        help="sbl learn's --detour-ends-in-view: the detour after failed plans ends at a plan found with the "
+        "goal scene's features all in view",
+    )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
     parser.add_argument(
@@ -404,6 +413,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args.reasons,
         args.budget,
         args.branching,
+        args.detour_ends_in_view,
     )
     try:
         data = report(target, args.seeds, args.workers, args.at_least)

@@ -94,6 +94,9 @@ class LearnerState:
         failed_transitions: plan steps that diverged, as (observation before, rule ids), oldest first.
         setbacks: plans dropped in a row since the last detour.
         exploring: exploratory actions left in the current detour.
+        detour_began_in_view: every feature of the goal scene was in view when the current detour
+            began (the detour is then taken whole, however an agent that ends detours at a goal in view
+            is set).
         experience: the learner's recent instances (observation before, action, observation
             after), oldest first, from which it chooses the reasons of splits and refinements.
         operator_counts: when the learner learns its priority: (action, operator, predictions,
@@ -137,6 +140,7 @@ class LearnerState:
     failed_transitions: tuple[tuple[Observation, tuple[str, ...]], ...] = ()
     setbacks: int = 0
     exploring: int = 0
+    detour_began_in_view: bool = False
     experience: tuple[tuple[Observation, str, Observation], ...] = ()
     operator_counts: tuple[tuple[str | None, Op, int, int], ...] = ()
     rule_operators: tuple[tuple[str, Op], ...] = ()
@@ -153,6 +157,9 @@ class LearnerState:
             value = getattr(self, field.name)
             if field.type == "int" and not _is_int(value):
                 raise ModelError(f"learner state: {field.name} must be an integer, not {value!r}")
+        if not isinstance(self.detour_began_in_view, bool):
+            found = self.detour_began_in_view
+            raise ModelError(f"learner state: detour_began_in_view must be true or false, not {found!r}")
         for name in ("next_rule_id", "explore_remaining", "setbacks", "exploring", *COUNTED):
             if getattr(self, name) < 0:
                 raise ModelError(f"learner state: {name} must not be negative")

@@ -337,6 +337,7 @@ def learner_states(draw: st.DrawFn, rule_ids: Sequence[str] = (), action_pool: S
         failed_transitions=tuple(draw(st.lists(st.tuples(observations(), ids), max_size=2))),
         setbacks=draw(st.integers(0, 5)),
         exploring=draw(st.integers(0, 5)),
+        detour_began_in_view=draw(st.booleans()),
         experience=tuple(draw(st.lists(st.tuples(observations(), actions(action_pool), observations()), max_size=2))),
         operator_counts=records[0],
         rule_operators=records[1],

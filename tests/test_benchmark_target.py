@@ -68,6 +68,14 @@ def test_a_seed_runs_as_sbl_learn_json_runs_it(capsys):
             assert (other["goal_at"], other["actions"], other["surprises"]) != figures, change
 
 
+def test_detour_ends_in_view_reaches_the_run():
+    """In 80 actions seed 16 is surprised 43 times when a detour ends at a plan found with the goal's features
+    in view, and 40 times when its detours are taken whole."""
+    whole = run_seed((Target(max_actions=80), 16))
+    ended = run_seed((Target(max_actions=80, detour_ends_in_view=True), 16))
+    assert (whole["surprises"], ended["surprises"]) == (40, 43)
+
+
 def test_the_distance_is_from_the_goal_pose_where_the_goal_was_given():
     """Given at once, it is the start pose's distance; given after more actions than the run has, none."""
     from sbl_engine.experiments.presets import preset
@@ -130,6 +138,7 @@ def test_fewer_than_ten_seeds_are_not_judged():
     assert "--max-actions 400 --reasons separating`" in markdown([run(0)], Target(reasons="separating"))
     assert "--max-actions 400 --budget 1200`" in markdown([run(0)], Target(budget=1200))
     assert "--max-actions 400 --branching`" in markdown([run(0)], Target(branching=True))
+    assert "--max-actions 400 --detour-ends-in-view`" in markdown([run(0)], Target(detour_ends_in_view=True))
 
 
 def test_the_table_puts_each_seed_in_its_column():

@@ -7,6 +7,7 @@ from dataclasses import replace
 import pytest
 
 from sbl_engine.cli import main
+from sbl_engine.experiments.run import run_learning
 from sbl_rules.io.formats import load_model
 
 KEYS = {
@@ -150,3 +151,28 @@ def test_combinations_defaults_to_the_robots_planner():
             parser.parse_args(["learn", "--support", bad])
     assert robot_planner(parser.parse_args(["learn", "--budget", "1200"])) == replace(ROBOT_PLANNER, budget=1200)
     assert ROBOT_PLANNER.budget == DEFAULT_SETTINGS.budget, "--help names the engine's budget as the default"
+
+
+def test_section_viii_switches_and_the_detour_reach_the_run(monkeypatch, capsys):
+    """``sbl learn``'s ``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget`` (tuned) and
+    ``--detour-ends-in-view`` reach ``run_learning``; left out, the paper's learner and a whole detour."""
+    import sbl_engine.experiments.run as run
+    from sbl_engine.learner.branching import Branching
+    from sbl_engine.learner.forgetting import Forgetting
+
+    names = ("branching", "priority_learning", "success_rates", "forgetting", "detour_ends_in_view")
+    given = []
+
+    def recording(**settings):
+        given.append(tuple(settings[name] for name in names))
+        return run_learning(**settings)
+
+    monkeypatch.setattr(run, "run_learning", recording)
+    argv = ["learn", "--max-actions", "1", "--json"]
+    switches = ["--branching", "--learn-priority", "--success-rates", "--forget", "--forget-min-trials", "4"]
+    assert main(argv) == main([*argv, *switches, "--detour-ends-in-view"]) == 0
+    capsys.readouterr()
+    assert given == [
+        (None, None, False, None, False),
+        (Branching(), "action", True, Forgetting(min_trials=4), True),
+    ]

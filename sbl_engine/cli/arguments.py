@@ -13,6 +13,7 @@ __all__ = [
     "REASONS",
     "UNTIL",
     "add_beyond",
+    "add_detour",
     "add_explore_by",
     "add_planner",
     "add_reasons",
@@ -39,6 +40,16 @@ def add_explore_by(parser: argparse.ArgumentParser, resumed: str = "") -> None:
         default=EXPLORE_BY[0],
         help="what exploration draws equally often while a goal stands: every group of actions with alike "
         "learned effects (default) or every action, as the paper's robot" + resumed,
+    )
+
+
+def add_detour(parser: argparse.ArgumentParser, resumed: str = "") -> None:
+    """Add ``--detour-ends-in-view`` (``sbl learn``, ``sbl plan``); ``resumed`` ends its help."""
+    parser.add_argument(
+        "--detour-ends-in-view",
+        action="store_true",
+        help="end the exploration after failed plans as soon as a plan is found with every feature of the goal "
+        "scene in view (default: the detour of 3 actions is taken whole)" + resumed,
     )
 
 

@@ -44,6 +44,7 @@ from sbl_rules import SblError
 from .arguments import (
     UNTIL,
     add_beyond,
+    add_detour,
     add_explore_by,
     add_planner,
     add_reasons,
@@ -97,6 +98,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     add_planner(parser)
     add_explore_by(parser)
     add_reasons(parser)
+    add_detour(parser)
     add_beyond(parser, " (as the model was learned with)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.add_argument("--out", metavar="MODEL", help="save the model learned on (.yaml, .json or .sbl)")
@@ -137,6 +139,7 @@ def plan(args: argparse.Namespace) -> int:
         reach_by_plan=args.until == "plan",
         explore_by=args.explore_by,
         reasons=args.reasons,
+        detour_ends_in_view=args.detour_ends_in_view,
         planner=robot_planner(args),
         **switches,
     )

@@ -303,6 +303,7 @@ def run_learning(
     reach_by_plan: bool = False,
     explore_by: str = "effect",
     reasons: str = "evidence",
+    detour_ends_in_view: bool = False,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -358,6 +359,9 @@ def run_learning(
         reasons: how splitting and refinement choose their reason (``Agent(reasons=...)``,
             :mod:`sbl_engine.learner.evidence`): ``"evidence"`` (default), ``"separating"`` or the paper's
             ``"first"``. A continued run must be given the same.
+        detour_ends_in_view: the detour of exploration after failed plans ends when a plan is found with
+            every feature of the goal scene in view (``Agent(detour_ends_in_view=True)``, ``docs/algorithm.md``,
+            *Replanning*). A continued run must be given the same.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -394,6 +398,8 @@ def run_learning(
         settings["feature_abstraction"] = True
     if reach_by_plan:
         settings["reach_by_plan"] = True
+    if detour_ends_in_view:
+        settings["detour_ends_in_view"] = True
     settings.update(reliability_settings(success_rates, forgetting, planner if planner is not None else ROBOT_PLANNER))
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)

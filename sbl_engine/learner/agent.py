@@ -21,7 +21,9 @@ Each :meth:`Agent.step` performs one action:
    (the search from the same observation would find it again). After ``patience``
    plans in a row were dropped or not found, the agent explores
    for ``detour`` actions before it plans again, so that learning can mend the
-   rules the plans relied on;
+   rules the plans relied on; with ``detour_ends_in_view``, a plan found on the
+   detour while every feature of the goal scene is in view ends it (such a plan
+   counts on no hope);
 6. when the goal is seen, it is reached and cleared.
 
 Goals may be given before, during or after learning and changed at any time
@@ -113,6 +115,9 @@ class Agent:
         world: the world's name, for the model's provenance.
         patience: how many plans in a row may fail before the agent explores instead.
         detour: how many exploratory actions it then takes before planning again.
+        detour_ends_in_view: while on such a detour, plan whenever every feature of the goal scene is
+            in view (a plan from there counts on no guess), and end the detour when a plan is found;
+            a search that finds none is no setback. Off (default): the detour is always taken whole.
         significance: the smallest differences surprise analysis notices (none by default).
         reasons: how splitting and refinement choose their reason: ``"evidence"`` (default), the one
             the last :data:`~.evidence.CAPACITY` instances support best; ``"separating"``, the same,
@@ -172,6 +177,7 @@ class Agent:
         world: str | None = None,
         patience: int = 3,
         detour: int = 3,
+        detour_ends_in_view: bool = False,
         significance: Significance = EXACT,
         reasons: str = "evidence",
         branching: Branching | None = None,
@@ -219,6 +225,8 @@ class Agent:
         if patience < 1 or detour < 0:
             raise ModelError("patience must be at least 1 and detour not negative")
         self._patience, self._detour = patience, detour
+        self._detour_ends_in_view = detour_ends_in_view
+        self._detour_began_in_view = False
         self._reach_by_plan = reach_by_plan
         self._setbacks = 0
         self._exploring = 0
@@ -252,7 +260,7 @@ class Agent:
         environment=world)``. The environment (required) must be restored to the
         pose it had; ``settings`` are the keyword arguments of the constructor
         that are not saved (exploration, explore_by, operator, verify, matcher, planner,
-        semantic_duplicates, patience, detour, significance, reasons, branching,
+        semantic_duplicates, patience, detour, detour_ends_in_view, significance, reasons, branching,
         priority_learning, feature_abstraction, success_rates, forgetting).
 
         Raises:
@@ -287,6 +295,7 @@ class Agent:
             self._plan_failed = (state.plan_failed_model, state.plan_failed_at)
         self._failed = [(obs, tuple(ids)) for obs, ids in state.failed_transitions]
         self._setbacks, self._exploring = state.setbacks, state.exploring
+        self._detour_began_in_view = state.detour_began_in_view
         if self._learner.experience is not None:
             self._learner.experience = Experience(state.experience)
         if self._learner.operators is not None:
@@ -450,6 +459,10 @@ class Agent:
     def _choose(self, step: int, before: Observation, events: list[Event]) -> tuple[str, Source, str, PlanStep | None]:
         if self._exploring > 0:
             self._exploring -= 1
+            if self._detour_ends_in_view and not self._detour_began_in_view and self._scene_in_view(before):
+                self._ensure_plan(step, before, events, setback=False)
+                if self._plan:
+                    self._exploring = 0
         elif self._goal is not None:
             self._ensure_plan(step, before, events)
         plan_step = self._plan[0] if self._plan else None
@@ -477,7 +490,12 @@ class Agent:
             return by_effect(self._actions, experience)
         return self._actions
 
-    def _ensure_plan(self, step: int, before: Observation, events: list[Event]) -> None:
+    def _scene_in_view(self, observation: Observation) -> bool:
+        """Whether the goal is a scene and every one of its features is in ``observation``."""
+        goal = self._goal
+        return isinstance(goal, GoalScene) and goal.scene.features.keys() <= observation.features.keys()
+
+    def _ensure_plan(self, step: int, before: Observation, events: list[Event], setback: bool = True) -> None:
         if self._plan:
             if self._applies(self._plan[0], before):
                 return
@@ -502,7 +520,8 @@ class Agent:
         if result.plan is None or not result.plan.steps:
             self._plan_failed = (fingerprint, before)
             self._publish(events, PlanNotFound(step, result.expanded))
-            self._setback()
+            if setback:
+                self._setback()
             return
         self._plan_failed = None
         self._plan = list(result.plan.steps)
@@ -559,6 +578,7 @@ class Agent:
         self._setbacks += 1
         if self._setbacks >= self._patience:
             self._setbacks, self._exploring = 0, self._detour
+            self._detour_began_in_view = self._scene_in_view(self._observation)
 
     def to_model(self) -> WorldModel:
         """The world model learned so far: every rule with its last successful instance, and the learner's state.
@@ -595,6 +615,7 @@ class Agent:
             failed_transitions=tuple(self._failed),
             setbacks=self._setbacks,
             exploring=self._exploring,
+            detour_began_in_view=self._detour_began_in_view,
             experience=tuple(self._learner.experience) if self._learner.experience is not None else (),
             operator_counts=operators.saved_counts() if operators is not None else (),
             rule_operators=operators.saved_origins() if operators is not None else (),

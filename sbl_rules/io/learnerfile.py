@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from pydantic import Field, PlainValidator, WithJsonSchema, model_validator
+from pydantic import Field, PlainValidator, StrictBool, WithJsonSchema, model_validator
 
 from ..learning import (
     COUNTED,
@@ -378,6 +378,8 @@ class LearnerV1(StrictModel):
     """Plans dropped in a row since the last detour."""
     exploring: Count = 0
     """Exploratory actions left in the current detour."""
+    detour_began_in_view: StrictBool = False
+    """Every feature of the goal scene was in view when the current detour began (written only when true)."""
     experience: tuple[InstanceV1, ...] = ()
     """The learner's recent instances, oldest first (they choose the reasons of splits and refinements)."""
     operator_counts: tuple[OperatorCountV1, ...] = ()
@@ -408,6 +410,7 @@ class LearnerV1(StrictModel):
         """The :class:`~sbl_rules.learning.LearnerState` this describes."""
         return LearnerState(
             **{name: getattr(self, name) for name in _INTEGERS},
+            detour_began_in_view=self.detour_began_in_view,
             observation=_observation(self.observation),
             goal_scene=_observation(self.goal_scene),
             goal_condition=self.goal_condition,
@@ -427,6 +430,7 @@ class LearnerV1(StrictModel):
         """The file form of ``state``."""
         return cls(
             **{name: getattr(state, name) for name in _INTEGERS},
+            detour_began_in_view=state.detour_began_in_view,
             observation=_file_observation(state.observation),
             goal_scene=_file_observation(state.goal_scene),
             goal_condition=state.goal_condition,
@@ -459,11 +463,11 @@ class LearnerV1(StrictModel):
         )
 
     def to_data(self) -> dict[str, Any]:
-        """Plain data in field order: every integer always; a value that is absent or empty left out."""
+        """Plain data in field order: every integer always; a value that is absent, empty or false left out."""
         data: dict[str, Any] = {}
         for name in LearnerV1.model_fields:
             value = getattr(self, name)
-            if value is None or value == () or value == {}:
+            if value is None or value is False or value == () or value == {}:
                 continue
             if name in ("observation", "goal_scene", "plan_failed_at"):
                 value = value.to_data()
