@@ -14,13 +14,15 @@ so the agent first looks again. It is given the goal scene at once, plans,
 follows the plan and, when a prediction fails, learns from the surprise and
 plans again, until a plan reaches the goal or after ``--max-actions``: seen
 without a plan, the goal stays (``--until plan``, the default); ``--until seen``
-stops at the first sighting, however it came about. ``--explore-by`` and ``--reasons`` are
-``sbl learn``'s, and so are the planner's options, ``--magnitudes``, ``--combinations``, ``--support``
-and ``--budget`` (each defaulting to the robot's planner, as there). Section VIII's switches are
-``sbl learn``'s too: ``--branching``, ``--learn-priority``, ``--success-rates`` and ``--forget`` (with
-``--forget-threshold``, ``--forget-min-trials``); like a resumed ``sbl learn``, a model learned with one
-needs it again here, or it is planned and learned on without it (its probabilistic rules and records
-kept as they are, no longer updated).
+stops at the first sighting, however it came about. ``--explore-by``,
+``--reasons`` and ``--detour-ends-in-view`` are ``sbl learn``'s, and so are
+the planner's options, ``--magnitudes``, ``--combinations``, ``--support`` and
+``--budget`` (each defaulting to the robot's planner, as there), and section
+VIII's switches, ``--branching``, ``--learn-priority``, ``--success-rates`` and
+``--forget`` (with ``--forget-threshold``, ``--forget-min-trials``): as for a
+resumed ``sbl learn``, a model learned with one needs it again here, or it is
+planned and learned on without it (its probabilistic rules and records kept as
+they are, no longer updated).
 
 Live lines as ``sbl demo`` prints them, then a summary; ``--json`` prints
 instead, as the last line of standard output, one JSON object with the keys

@@ -360,8 +360,9 @@ def run_learning(
             :mod:`sbl_engine.learner.evidence`): ``"evidence"`` (default), ``"separating"`` or the paper's
             ``"first"``. A continued run must be given the same.
         detour_ends_in_view: the detour of exploration after failed plans ends when a plan is found with
-            every feature of the goal scene in view (``Agent(detour_ends_in_view=True)``, ``docs/algorithm.md``,
-            *Replanning*). A continued run must be given the same.
+            every feature of the goal scene in view (``Agent(detour_ends_in_view=True)``; measured and not the
+            robot's default, ``docs/algorithm.md``, *A detour ends at a plan with the goal in view*). A continued
+            run must be given the same.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
