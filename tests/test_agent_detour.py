@@ -106,6 +106,10 @@ def test_a_detour_that_began_with_the_goal_in_view_is_taken_whole(learned):
     assert loads(dumps(patient.to_model(), "yaml"), "yaml").learner == began
     events = steps(patient, 3)
     assert not any(isinstance(e, (PlanFound, PlanNotFound)) for e in events)
+    plain = Agent.resume(model, state, world, reach_by_plan=True, patience=1)
+    world.pose = start
+    plain.step()
+    assert plain.state().exploring == 3 and not plain.state().detour_began_in_view
 
 
 def test_a_marked_detour_is_not_ended_by_a_plan_in_view(learned):

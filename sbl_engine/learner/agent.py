@@ -578,7 +578,7 @@ class Agent:
         self._setbacks += 1
         if self._setbacks >= self._patience:
             self._setbacks, self._exploring = 0, self._detour
-            self._detour_began_in_view = self._scene_in_view(self._observation)
+            self._detour_began_in_view = self._detour_ends_in_view and self._scene_in_view(self._observation)
 
     def to_model(self) -> WorldModel:
         """The world model learned so far: every rule with its last successful instance, and the learner's state.
