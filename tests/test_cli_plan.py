@@ -178,3 +178,11 @@ def test_forgetting_tuned_without_forget_exits_2_naming_sbl_plan(model_file, cap
     error = capsys.readouterr().err
     assert status == 2 and "sbl plan: --forget-threshold and --forget-min-trials need --forget" in error
     assert "Traceback" not in error
+
+
+@pytest.mark.parametrize("command", ["learn", "plan"])
+def test_the_learned_creation_priority_is_one_line_of_the_summary(model_file, command, capsys):
+    argv = ["learn"] if command == "learn" else ["plan", "--model", str(model_file), "--goal-scene", "red-blue"]
+    main([*argv, "--max-actions", "1", "--learn-priority"])
+    (line,) = [text for text in capsys.readouterr().out.splitlines() if text.startswith("creation priority learned: ")]
+    assert all(f"{action} %" in line for action in load_model(model_file).actions)

@@ -21,6 +21,7 @@ __all__ = [
     "count",
     "creation_priority",
     "positive",
+    "print_creation_priority",
     "robot_planner",
     "share",
 ]
@@ -198,6 +199,13 @@ def beyond(args: argparse.Namespace, command: str) -> dict[str, Any]:
 def creation_priority(agent: Any) -> dict[str, str]:
     """Each action's creation order of operators as the agent ended with it (``--learn-priority``'s summary)."""
     return {action: " ".join(op.symbol for op in agent.creation_priority(action)) for action in agent.actions}
+
+
+def print_creation_priority(summary: dict[str, Any]) -> None:
+    """Print the summary's ``creation_priority`` (when ``--learn-priority`` put it there) as one line."""
+    if "creation_priority" in summary:
+        orders = summary["creation_priority"].items()
+        print("creation priority learned: " + "; ".join(f"{action} {order}" for action, order in orders))
 
 
 def count(text: str) -> int:

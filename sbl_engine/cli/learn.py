@@ -72,6 +72,7 @@ from .arguments import (
     beyond,
     count,
     creation_priority,
+    print_creation_priority,
     robot_planner,
 )
 
@@ -211,9 +212,7 @@ def _print_summary(summary: dict[str, object], out: str | None) -> None:
         f"(by third: {', '.join(str(n) for n in summary['surprises_by_third'])}), "  # type: ignore[attr-defined]
         f"{summary['rules']} rules, {summary['seconds']} s"
     )
-    if "creation_priority" in summary:
-        orders = summary["creation_priority"].items()  # type: ignore[attr-defined]
-        print("creation priority learned: " + "; ".join(f"{action} {order}" for action, order in orders))
+    print_creation_priority(summary)
     if summary["goal_reached"]:
         how = f"by a plan of {summary['plan_length']} steps" if summary["reached_by_plan"] else "without a plan"
         print(f"goal reached after {summary['goal_at']} actions, {how}")

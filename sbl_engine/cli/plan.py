@@ -53,6 +53,7 @@ from .arguments import (
     beyond,
     count,
     creation_priority,
+    print_creation_priority,
     robot_planner,
 )
 
@@ -163,9 +164,7 @@ def _print_summary(summary: dict[str, object], actions: int, args: argparse.Name
         f"({summary['actions']} in all), {summary['predictions']} predictions, {summary['surprises']} surprises, "
         f"{summary['rules']} rules, {summary['seconds']} s"
     )
-    if "creation_priority" in summary:
-        orders = summary["creation_priority"].items()  # type: ignore[attr-defined]
-        print("creation priority learned: " + "; ".join(f"{action} {order}" for action, order in orders))
+    print_creation_priority(summary)
     if summary["reached_by_plan"]:
         print(f"goal {args.goal_scene} reached by a plan of {summary['plan_length']} action(s)")
     elif summary["goal_reached"]:
