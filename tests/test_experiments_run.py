@@ -7,6 +7,7 @@ import pytest
 from sbl_engine.experiments import PRESETS, robot_significance, run_learning, scripted_operator
 from sbl_engine.experiments.run import RANGE_NOISE_NOTICED, environment_for
 from sbl_engine.learner import ActionChosen, ActionContext, GoalSet, RuleCreated
+from sbl_engine.robot.worldfile import find_world
 from sbl_rules import ModelError, Observation
 from sbl_rules.io.formats import dumps
 
@@ -98,6 +99,19 @@ def test_the_robots_significance_is_one_rounding_step_of_position():
     noticed = robot_significance(robot)
     assert noticed.position == robot.world.perceptor.position_quantum
     assert not noticed.noticeable("x", 150, 151, False) and noticed.noticeable("x", 150, 152, False)
+
+
+def test_a_world_may_declare_larger_differences_the_learner_does_not_notice(tmp_path):
+    declared = tmp_path / "box-noticed.yaml"
+    text = find_world("box").read_text(encoding="utf-8")
+    declared.write_text(
+        text.replace("  position_quantum: 1", "  position_quantum: 1\n  noticed_position: 8.0\n  noticed_size: 0.05"),
+        encoding="utf-8",
+    )
+    noticed = robot_significance(environment_for(str(declared), PRESETS["A"], seed=0))
+    assert not noticed.noticeable("x", 150, 158, False) and noticed.noticeable("x", 150, 159, False)
+    assert not noticed.noticeable("size", 1000, 1050, False) and noticed.noticeable("size", 1000, 1060, False)
+    assert noticed.sensor == 0
 
 
 def test_a_range_difference_within_the_declared_range_noise_is_not_noticed():

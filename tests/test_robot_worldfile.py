@@ -179,6 +179,19 @@ def test_nonsense_worlds_are_refused_where_they_go_wrong():
         assert found[0][0] == line_of(text, new) and complaint in found[0][2], (new, found)
 
 
+def test_what_the_learner_notices_is_declared_beside_the_rounding_and_checked():
+    default = parse_world(box_text(), "w.yaml").perceptor
+    assert (default.noticed_position, default.noticed_size) == (None, 0.0)
+    noticed = "  position_quantum: 1\n  noticed_position: 8.0\n  noticed_size: 0.05"
+    text = box_text().replace("  position_quantum: 1", noticed)
+    declared = parse_world(text, "w.yaml").perceptor
+    assert (declared.noticed_position, declared.noticed_size) == (8.0, 0.05)
+    whole = box_text().replace("  position_quantum: 1", "  position_quantum: 1\n  noticed_size: 1.0")
+    [(line, column, message)] = problems_of(whole)
+    assert (line, column) == (line_of(whole, "noticed_size:"), 17)
+    assert message.startswith("perceptor.noticed_size:")
+
+
 def test_the_kind_tag_is_required():
     text = box_text().replace("kind: world\n", "kind: model\n")
     assert any("kind" in message for _, _, message in problems_of(text))
@@ -222,6 +235,13 @@ def test_shipped_worlds_meet_the_committed_schema_and_name_it(path):
     assert list(jsonschema.Draft202012Validator(schema).iter_errors(yaml.safe_load(text))) == []
     assert text.splitlines()[0] == f"# yaml-language-server: $schema=../schemas/{WORLD_SCHEMA_FILE}"
     assert (path.parent / f"../schemas/{WORLD_SCHEMA_FILE}").resolve().is_file()
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "docs" / "results").glob("*.yaml")), ids=lambda p: p.name)
+def test_the_worlds_measurements_ran_on_still_load_and_meet_the_committed_schema(path):
+    assert load_world(path).name.startswith("box-")
+    assert list(jsonschema.Draft202012Validator(committed_schema()).iter_errors(yaml.safe_load(path.read_text()))) == []
+    assert (path.parent / f"../../schemas/{WORLD_SCHEMA_FILE}").resolve().is_file()
 
 
 @pytest.mark.parametrize(

@@ -148,14 +148,17 @@ of the difference of two noisy readings of one distance (about 95 % of pure-nois
 
 
 def robot_significance(robot: Robot) -> Significance:
-    """The smallest differences the learner notices on ``robot``: its perceptor's rounding, and a range
-    difference within the range noise the world declares (none in ``box``, whose range finder is exact).
+    """The smallest differences the learner notices on ``robot``: its perceptor's rounding (or the larger
+    ``noticed_position`` and ``noticed_size`` its world declares), and a range difference within the range
+    noise the world declares (none in ``box``, whose range finder is exact).
 
     See ``docs/robot.md`` (*What the learner notices*).
     """
     world = robot.world
+    perceptor = world.perceptor
     counts = world.noise.range / world.range_sensor.resolution
-    return Significance(size=0.0, position=float(world.perceptor.position_quantum), sensor=RANGE_NOISE_NOTICED * counts)
+    position = perceptor.position_quantum if perceptor.noticed_position is None else perceptor.noticed_position
+    return Significance(size=perceptor.noticed_size, position=float(position), sensor=RANGE_NOISE_NOTICED * counts)
 
 
 class ScriptedOperator:

@@ -194,6 +194,10 @@ class PerceptorSettings(_Strict):
     """Sizes are rounded to a multiple of this many pixels."""
     position_quantum: PositiveInt = 1
     """Centroids are rounded to a multiple of this many pixels."""
+    noticed_position: NonNegative | None = None
+    """Centroid shifts of at most this many pixels are no change to the learner (default: one ``position_quantum``)."""
+    noticed_size: Annotated[float, Field(strict=True, ge=0, lt=1)] = 0.0
+    """Size changes of at most this fraction of the larger size are no change to the learner."""
 
 
 class ActuationNoise(_Strict):
