@@ -1,13 +1,13 @@
 """One learning run on the simulated robot: counters, runtime goals, determinism."""
 
 import math
+from pathlib import Path
 
 import pytest
 
 from sbl_engine.experiments import PRESETS, robot_significance, run_learning, scripted_operator
 from sbl_engine.experiments.run import RANGE_NOISE_NOTICED, environment_for
 from sbl_engine.learner import ActionChosen, ActionContext, GoalSet, RuleCreated
-from sbl_engine.robot.worldfile import find_world
 from sbl_rules import ModelError, Observation
 from sbl_rules.io.formats import dumps
 
@@ -101,13 +101,8 @@ def test_the_robots_significance_is_one_rounding_step_of_position():
     assert not noticed.noticeable("x", 150, 151, False) and noticed.noticeable("x", 150, 152, False)
 
 
-def test_a_world_may_declare_larger_differences_the_learner_does_not_notice(tmp_path):
-    declared = tmp_path / "box-noticed.yaml"
-    text = find_world("box").read_text(encoding="utf-8")
-    declared.write_text(
-        text.replace("  position_quantum: 1", "  position_quantum: 1\n  noticed_position: 8.0\n  noticed_size: 0.05"),
-        encoding="utf-8",
-    )
+def test_a_world_may_declare_larger_differences_the_learner_does_not_notice():
+    declared = Path(__file__).resolve().parent.parent / "docs" / "results" / "session24_box-noticed.yaml"
     noticed = robot_significance(environment_for(str(declared), PRESETS["A"], seed=0))
     assert not noticed.noticeable("x", 150, 158, False) and noticed.noticeable("x", 150, 159, False)
     assert not noticed.noticeable("size", 1000, 1050, False) and noticed.noticeable("size", 1000, 1060, False)
