@@ -39,7 +39,14 @@ def run(seed, reached=True, at=70, seen=0, distance=20.0):
     }
 
 
-def test_a_seed_runs_as_sbl_learn_json_runs_it(capsys):
+FLIPS = {
+    330: ({"explore_by": "effect"}, {"support": 0.0}),
+    303: ({"reasons": "evidence"}, {"budget": 600}, {"branching": True}),
+}
+
+
+@pytest.mark.parametrize("seed", sorted(FLIPS))
+def test_a_seed_runs_as_sbl_learn_json_runs_it(seed, capsys):
     """The same figures as ``sbl learn --json`` with ``--explore-by``, ``--support``, ``--reasons`` and
     ``--budget`` set (noting where the robot was when the goal was given changes nothing), and each of them,
     and ``--branching``, reaches the run: in 80 actions seed 330 reaches the goal at 74 by effect and not by
@@ -49,23 +56,18 @@ def test_a_seed_runs_as_sbl_learn_json_runs_it(capsys):
     branching."""
     chosen = {"explore_by": "action", "support": 0.5, "reasons": "separating", "budget": 300}
     options = ["--explore-by", "action", "--support", "0.5", "--reasons", "separating", "--budget", "300"]
-    flips = {
-        330: ({"explore_by": "effect"}, {"support": 0.0}),
-        303: ({"reasons": "evidence"}, {"budget": 600}, {"branching": True}),
+    argv = ["learn", "--world", "box", "--preset", "A", "--seed", str(seed), "--goal-scene", "red-blue"]
+    assert sbl([*argv, "--goal-after", "60", "--max-actions", "80", *options, "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
+    ours = run_seed((Target(max_actions=80, **chosen), seed))
+    assert {k: v for k, v in ours.items() if k not in ("seconds", "distance_at_goal")} == {
+        k: v for k, v in printed.items() if k != "seconds"
     }
-    for seed, changes in flips.items():
-        argv = ["learn", "--world", "box", "--preset", "A", "--seed", str(seed), "--goal-scene", "red-blue"]
-        assert sbl([*argv, "--goal-after", "60", "--max-actions", "80", *options, "--json"]) == 0
-        printed = json.loads(capsys.readouterr().out.splitlines()[-1])
-        ours = run_seed((Target(max_actions=80, **chosen), seed))
-        assert {k: v for k, v in ours.items() if k not in ("seconds", "distance_at_goal")} == {
-            k: v for k, v in printed.items() if k != "seconds"
-        }
-        assert 0 < ours["distance_at_goal"] < 48 * 2**0.5
-        figures = ours["goal_at"], ours["actions"], ours["surprises"]
-        for change in changes:
-            other = run_seed((Target(max_actions=80, **{**chosen, **change}), seed))
-            assert (other["goal_at"], other["actions"], other["surprises"]) != figures, change
+    assert 0 < ours["distance_at_goal"] < 48 * 2**0.5
+    figures = ours["goal_at"], ours["actions"], ours["surprises"]
+    for change in FLIPS[seed]:
+        other = run_seed((Target(max_actions=80, **{**chosen, **change}), seed))
+        assert (other["goal_at"], other["actions"], other["surprises"]) != figures, change
 
 
 def test_detour_ends_in_view_reaches_the_run():

@@ -157,20 +157,20 @@ def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, c
 SWITCHES = ("branching", "priority_learning", "success_rates", "forgetting", "detour_ends_in_view")
 
 
-def test_success_rates_go_on_counting_only_when_given_again(tmp_path):
+@pytest.mark.parametrize(("extra", "counted"), [([], False), (["--success-rates"], True)], ids=["without", "with"])
+def test_success_rates_go_on_counting_only_when_given_again(extra, counted, tmp_path):
     """A model learned with ``--success-rates`` has every validation on some rule's record; ``sbl plan``
     keeps that true only with the switch (without it the records stay as they were)."""
     learned = tmp_path / "rates.yaml"
     save_model(run_learning(seed=2, max_actions=30, success_rates=True).agent.to_model(), learned)
     argv = ["plan", "--model", str(learned), "--goal-scene", "red-blue", "--max-actions", "45", "--json"]
-    for extra, counted in (([], False), (["--success-rates"], True)):
-        out = tmp_path / f"on{len(extra)}.yaml"
-        with contextlib.redirect_stdout(io.StringIO()):
-            main([*argv, *extra, "--out", str(out)])
-        model = load_model(out)
-        trials = sum(rule.trials for rule in model.rules if not rule.abstract)
-        assert model.learner.predictions > load_model(learned).learner.predictions
-        assert (trials == model.learner.predictions) is counted
+    out = tmp_path / "planned.yaml"
+    with contextlib.redirect_stdout(io.StringIO()):
+        main([*argv, *extra, "--out", str(out)])
+    model = load_model(out)
+    trials = sum(rule.trials for rule in model.rules if not rule.abstract)
+    assert model.learner.predictions > load_model(learned).learner.predictions
+    assert (trials == model.learner.predictions) is counted
 
 
 def test_forgetting_tuned_without_forget_exits_2_naming_sbl_plan(model_file, capsys):
