@@ -16,7 +16,7 @@ Usage::
     python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
         [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
         [--explore-by effect|action] [--support SHARE] [--reasons evidence|separating|first] [--budget N]
-        [--branching] [--detour-ends-in-view] [--at-least INCHES]
+        [--branching] [--detour-ends-in-view] [--size-steps fixed|learned] [--at-least INCHES]
 
 ``--json`` prints one JSON object (the arguments, every run and the summary) instead of the
 table; ``--save FILE`` also writes it (atomically). Progress goes to standard error. The table
@@ -57,6 +57,7 @@ from sbl_engine.experiments.presets import preset  # noqa: E402
 from sbl_engine.experiments.run import ROBOT_PLANNER, environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
 from sbl_engine.learner.branching import Branching  # noqa: E402
+from sbl_engine.planning.planner import SIZE_STEPS  # noqa: E402
 from sbl_engine.robot import load_world  # noqa: E402
 from sbl_rules import SblError, WorldModel  # noqa: E402
 from sbl_rules.io.atomic import atomic_write  # noqa: E402
@@ -83,6 +84,7 @@ class Target:
     budget: int = ROBOT_PLANNER.budget
     branching: bool = False
     detour_ends_in_view: bool = False
+    size_steps: str = ROBOT_PLANNER.size_steps
 
 
 DEFAULT = Target()
@@ -123,7 +125,7 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         reach_by_plan=True,
         checkpoint=at_assignment,
         explore_by=target.explore_by,
-        planner=replace(ROBOT_PLANNER, support=target.support, budget=target.budget),
+        planner=replace(ROBOT_PLANNER, support=target.support, budget=target.budget, size_steps=target.size_steps),
         reasons=target.reasons,
         branching=Branching() if target.branching else None,
         detour_ends_in_view=target.detour_ends_in_view,
@@ -257,6 +259,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
         + (f" --budget {target.budget}" if target.budget != DEFAULT.budget else "")
         + (" --branching" if target.branching else "")
         + (" --detour-ends-in-view" if target.detour_ends_in_view else "")
+        + (f" --size-steps {target.size_steps}" if target.size_steps != DEFAULT.size_steps else "")
         + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
@@ -389,6 +392,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="sbl learn's --detour-ends-in-view: the detour after failed plans ends at a plan found with the "
         "goal scene's features all in view",
     )
+    parser.add_argument(
+        "--size-steps",
+        choices=SIZE_STEPS,
+        default=DEFAULT.size_steps,
+        help="sbl learn's --size-steps: what the goal's estimate counts a size's distance in (default: "
+        f"{DEFAULT.size_steps})",
+    )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
     parser.add_argument(
@@ -414,6 +424,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args.budget,
         args.branching,
         args.detour_ends_in_view,
+        args.size_steps,
     )
     try:
         data = report(target, args.seeds, args.workers, args.at_least)

@@ -41,7 +41,7 @@ def run(seed, reached=True, at=70, seen=0, distance=20.0):
 
 FLIPS = {
     330: ({"explore_by": "effect"}, {"support": 0.0}),
-    303: ({"reasons": "evidence"}, {"budget": 600}, {"branching": True}),
+    303: ({"reasons": "evidence"}, {"budget": 600}, {"branching": True}, {"size_steps": "learned"}),
 }
 
 
@@ -53,7 +53,7 @@ def test_a_seed_runs_as_sbl_learn_json_runs_it(seed, capsys):
     action, and is surprised 53 times rather than 37 with the paper's planner (``--support 0``); seed 303
     is surprised 54 times with ``--reasons separating`` and 49 with ``evidence``, reaches the goal at 72 with
     a budget of 600 nodes a search and not within 80 actions with 300, and is surprised 49 times with
-    branching."""
+    branching and 43 with ``--size-steps learned``."""
     chosen = {"explore_by": "action", "support": 0.5, "reasons": "separating", "budget": 300}
     options = ["--explore-by", "action", "--support", "0.5", "--reasons", "separating", "--budget", "300"]
     argv = ["learn", "--world", "box", "--preset", "A", "--seed", str(seed), "--goal-scene", "red-blue"]
@@ -139,6 +139,7 @@ def test_fewer_than_ten_seeds_are_not_judged():
     assert "--max-actions 400 --support 0.5`" in markdown([run(0)], Target(support=0.5))
     assert "--max-actions 400 --reasons separating`" in markdown([run(0)], Target(reasons="separating"))
     assert "--max-actions 400 --budget 1200`" in markdown([run(0)], Target(budget=1200))
+    assert "--max-actions 400 --size-steps learned`" in markdown([run(0)], Target(size_steps="learned"))
     assert "--max-actions 400 --branching`" in markdown([run(0)], Target(branching=True))
     assert "--max-actions 400 --detour-ends-in-view`" in markdown([run(0)], Target(detour_ends_in_view=True))
 

@@ -151,6 +151,10 @@ def test_combinations_defaults_to_the_robots_planner():
             parser.parse_args(["learn", "--support", bad])
     assert robot_planner(parser.parse_args(["learn", "--budget", "1200"])) == replace(ROBOT_PLANNER, budget=1200)
     assert ROBOT_PLANNER.budget == DEFAULT_SETTINGS.budget, "--help names the engine's budget as the default"
+    learned = robot_planner(parser.parse_args(["learn", "--size-steps", "learned"]))
+    assert learned == replace(ROBOT_PLANNER, size_steps="learned") and ROBOT_PLANNER.size_steps == "fixed"
+    with pytest.raises(SystemExit):
+        parser.parse_args(["learn", "--size-steps", "25%"])
 
 
 def test_section_viii_switches_and_the_detour_reach_the_run(monkeypatch, capsys):

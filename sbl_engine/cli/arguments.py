@@ -72,8 +72,9 @@ def add_reasons(parser: argparse.ArgumentParser, resumed: str = "") -> None:
 
 def add_planner(parser: argparse.ArgumentParser) -> None:
     """Add the planner's options (``sbl learn``, ``sbl plan``): ``--magnitudes``, ``--combinations``,
-    ``--support`` and ``--budget``; :func:`robot_planner` reads them. Each defaults to the robot's planner."""
-    from sbl_engine.planning.planner import DEFAULT_SETTINGS, MAGNITUDES
+    ``--support``, ``--budget`` and ``--size-steps``; :func:`robot_planner` reads them. Each defaults to the
+    robot's planner."""
+    from sbl_engine.planning.planner import DEFAULT_SETTINGS, MAGNITUDES, SIZE_STEPS
     from sbl_engine.planning.prediction import MAX_COMBINATIONS
 
     parser.add_argument(
@@ -107,6 +108,14 @@ def add_planner(parser: argparse.ArgumentParser) -> None:
         metavar="N",
         help=f"the most nodes one plan search expands before it gives up (default: {DEFAULT_SETTINGS.budget})",
     )
+    parser.add_argument(
+        "--size-steps",
+        choices=SIZE_STEPS,
+        default=None,
+        help="what the planner's estimate of the goal scene counts a size's distance in: steps of 25 %% "
+        "(fixed, the default) or the steps the remembered instances saw one action make at about that size "
+        "(learned)",
+    )
 
 
 def robot_planner(args: argparse.Namespace) -> PlannerSettings:
@@ -119,7 +128,15 @@ def robot_planner(args: argparse.Namespace) -> PlannerSettings:
     combinations = ROBOT_PLANNER.combinations if args.combinations is None else args.combinations
     support = ROBOT_PLANNER.support if args.support is None else args.support
     budget = ROBOT_PLANNER.budget if args.budget is None else args.budget
-    return replace(ROBOT_PLANNER, magnitudes=args.magnitudes, combinations=combinations, support=support, budget=budget)
+    size_steps = ROBOT_PLANNER.size_steps if args.size_steps is None else args.size_steps
+    return replace(
+        ROBOT_PLANNER,
+        magnitudes=args.magnitudes,
+        combinations=combinations,
+        support=support,
+        budget=budget,
+        size_steps=size_steps,
+    )
 
 
 def add_beyond(parser: argparse.ArgumentParser, resumed: str = "") -> None:

@@ -16,8 +16,8 @@ plans again, until a plan reaches the goal or after ``--max-actions``: seen
 without a plan, the goal stays (``--until plan``, the default); ``--until seen``
 stops at the first sighting, however it came about. ``--explore-by``,
 ``--reasons`` and ``--detour-ends-in-view`` are ``sbl learn``'s, and so are
-the planner's options, ``--magnitudes``, ``--combinations``, ``--support`` and
-``--budget`` (each defaulting to the robot's planner, as there), and section
+the planner's options, ``--magnitudes``, ``--combinations``, ``--support``,
+``--budget`` and ``--size-steps`` (each defaulting to the robot's planner, as there), and section
 VIII's switches, ``--branching``, ``--learn-priority``, ``--success-rates`` and
 ``--forget`` (with ``--forget-threshold``, ``--forget-min-trials``): as for a
 resumed ``sbl learn``, a model learned with one needs it again here, or it is

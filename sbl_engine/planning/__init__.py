@@ -21,6 +21,7 @@ from .planner import (
     transition_support,
 )
 from .prediction import Forecaster, alternatives, chosen_predictions, forecast, forecast_appearing
+from .progress import SizeSteps
 
 __all__ = [
     "Forecaster",
@@ -33,6 +34,7 @@ __all__ = [
     "RuleIndex",
     "SceneMatcher",
     "SearchResult",
+    "SizeSteps",
     "ToleranceMatcher",
     "Transition",
     "alternatives",

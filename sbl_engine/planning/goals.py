@@ -30,12 +30,13 @@ from sbl_engine.semantics import condition_holds, holds
 from sbl_rules import And, Atom, Clause, Constant, ModelError, Observation, Or
 from sbl_rules.walkers import nnf
 
+from .progress import SIZE_STEP, SizeSteps
+
 __all__ = ["Goal", "GoalCondition", "GoalScene", "SceneMatcher", "ToleranceMatcher", "as_goal", "goal_reached"]
 
 SceneMatcher = Callable[[Observation, Observation], bool]
 """Decides whether an observation (first) counts as a goal scene (second)."""
 
-_SIZE_STEP = math.log(1.25)
 _POSITION_STEP = 80.0
 
 
@@ -80,9 +81,12 @@ class GoalScene:
         """Whether ``observation`` counts as the scene by ``matcher``."""
         return matcher(observation, self.scene)
 
-    def estimate(self, observation: Observation, last_seen: Observation | None = None) -> float:
+    def estimate(
+        self, observation: Observation, last_seen: Observation | None = None, steps: SizeSteps | None = None
+    ) -> float:
         """A guess of the actions still needed: one per feature present in one and not the
-        other, plus each size's ratio in steps of 25 % and each centroid's offset in 80 pixels
+        other, plus each size's ratio in steps of 25 % (or, given ``steps``, in the steps the remembered
+        instances saw: :mod:`.progress`) and each centroid's offset in 80 pixels
         (at most 2: two turns bring a feature from any place in the image to any other).
 
         A size's term has no bound: a wall ten times too small is farther from the scene than a wall
@@ -101,12 +105,12 @@ class GoalScene:
             if seen is None and wanted is not None and last_seen is not None:
                 seen_before = last_seen.feature(name)
                 if seen_before is not None:
-                    total += 1.0 + _size_term(seen_before.size, wanted.size)
+                    total += 1.0 + _size_term(name, seen_before.size, wanted.size, steps)
                     continue
             if seen is None or wanted is None:
                 total += 1.0
                 continue
-            total += _size_term(seen.size, wanted.size)
+            total += _size_term(name, seen.size, wanted.size, steps)
             total += min(2.0, (abs(seen.x - wanted.x) + abs(seen.y - wanted.y)) / _POSITION_STEP)
         return total
 
@@ -125,15 +129,19 @@ class GoalCondition:
         """Whether the clause holds on ``observation``."""
         return holds(self.clause, observation)
 
-    def estimate(self, observation: Observation, last_seen: Observation | None = None) -> float:
+    def estimate(
+        self, observation: Observation, last_seen: Observation | None = None, steps: SizeSteps | None = None
+    ) -> float:
         """The number of atoms still false (an AND adds its parts, an OR takes its best); ``last_seen``
-        is not needed (a clause has no sizes to remember)."""
+        and ``steps`` are not needed (a clause has no sizes)."""
         return _unmet(nnf(self.clause), observation)
 
 
-def _size_term(seen: float, wanted: float) -> float:
-    """How many 25 % steps a size is from the one wanted."""
-    return abs(math.log((seen + 1) / (wanted + 1))) / _SIZE_STEP
+def _size_term(name: str, seen: float, wanted: float, steps: SizeSteps | None) -> float:
+    """How many 25 % steps (or learned ``steps``) a size is from the one wanted."""
+    if steps is not None:
+        return steps.term(name, seen, wanted)
+    return abs(math.log((seen + 1) / (wanted + 1))) / SIZE_STEP
 
 
 def _unmet(clause: Clause, observation: Observation) -> float:

@@ -67,9 +67,11 @@ from sbl_rules.learning import PlanStep
 from .goals import Goal, GoalScene, SceneMatcher, ToleranceMatcher
 from .magnitudes import NearestInstances
 from .prediction import MAX_COMBINATIONS, Forecaster, Instance, own_instance
+from .progress import SizeSteps
 
 __all__ = [
     "DEFAULT_SETTINGS",
+    "SIZE_STEPS",
     "Plan",
     "PlanStep",
     "PlannerSettings",
@@ -127,6 +129,9 @@ class PlannerSettings:
             held for its action that must have seen its transition happen, for the search to hope
             for it (:func:`supported`; an abstract rule whose conditions held on none is hoped for);
             0 (default) hopes for every abstract rule that matches, as the paper's planner.
+        size_steps: what a goal scene's estimate counts a size's distance in: ``"fixed"`` (default),
+            steps of 25 %; ``"learned"``, the steps the remembered instances saw one action make at
+            about that size, when the search is given the learner's experience (:mod:`.progress`).
     """
 
     budget: int = 600
@@ -137,6 +142,7 @@ class PlannerSettings:
     reliability_cost: float = 0.0
     combinations: int = MAX_COMBINATIONS
     support: float = 0.0
+    size_steps: str = "fixed"
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.support <= 1.0:
@@ -145,10 +151,15 @@ class PlannerSettings:
             raise ValueError(f"combinations must be at least 1, not {self.combinations}")
         if self.magnitudes not in MAGNITUDES:
             raise ValueError(f"unknown magnitudes {self.magnitudes!r}: expected one of {list(MAGNITUDES)}")
+        if self.size_steps not in SIZE_STEPS:
+            raise ValueError(f"unknown size steps {self.size_steps!r}: expected one of {list(SIZE_STEPS)}")
 
 
 MAGNITUDES = ("last", "nearest", "feature")
 """Where the planner's forecasts take their magnitudes from (:attr:`PlannerSettings.magnitudes`)."""
+
+SIZE_STEPS = ("fixed", "learned")
+"""What a goal scene's estimate counts a size's distance in (:attr:`PlannerSettings.size_steps`)."""
 
 DEFAULT_SETTINGS = PlannerSettings()
 """The default bounds of the search."""
@@ -304,10 +315,12 @@ def _successors(
 
 class _Target:
     """The goal as the search sees it: reached optimistically, at a price, when uncertain features count;
-    estimated with the features out of view as they were at ``start``."""
+    estimated with the features out of view as they were at ``start``, sizes in ``steps`` when given."""
 
-    def __init__(self, goal: Goal, matcher: SceneMatcher, cost: float, start: Observation) -> None:
-        self.goal, self.matcher, self.cost, self.start = goal, matcher, cost, start
+    def __init__(
+        self, goal: Goal, matcher: SceneMatcher, cost: float, start: Observation, steps: SizeSteps | None = None
+    ) -> None:
+        self.goal, self.matcher, self.cost, self.start, self.steps = goal, matcher, cost, start, steps
         self.scene = goal.scene if isinstance(goal, GoalScene) else None
         self._judged: dict[tuple[Observation, frozenset[str]], tuple[bool, float]] = {}
 
@@ -321,7 +334,7 @@ class _Target:
             if self.goal.reached(seen, self.matcher):
                 judged = (True, self.cost * len(counted))
             else:
-                judged = (False, self.goal.estimate(seen, self.start))
+                judged = (False, self.goal.estimate(seen, self.start, self.steps))
             self._judged[(node, counted)] = judged
         return judged
 
@@ -347,7 +360,10 @@ def search(
     index = _index(rules)
     experience = tuple(experience)
     hopes = _Hopes(experience, settings.support)
-    target = _Target(goal, matcher if matcher is not None else ToleranceMatcher(), settings.uncertainty_cost, start)
+    steps = SizeSteps(experience) if settings.size_steps == "learned" and experience else None
+    target = _Target(
+        goal, matcher if matcher is not None else ToleranceMatcher(), settings.uncertainty_cost, start, steps
+    )
     if goal.reached(start, target.matcher):
         return SearchResult(Plan(()), 0)
     nearest = NearestInstances(experience) if settings.magnitudes != "last" else None
