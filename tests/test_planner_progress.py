@@ -22,7 +22,7 @@ def instance(before: float, action: str, after: float, x: float = 160, moved: fl
 
 
 def fixed_term(size: float, wanted: float) -> float:
-    return abs(math.log((wanted + 1) / (size + 1))) / SIZE_STEP
+    return abs(math.log((size + 1) / (wanted + 1))) / SIZE_STEP
 
 
 sizes = st.integers(min_value=0, max_value=100_000)

@@ -30,7 +30,7 @@ from sbl_engine.semantics import condition_holds, holds
 from sbl_rules import And, Atom, Clause, Constant, ModelError, Observation, Or
 from sbl_rules.walkers import nnf
 
-from .progress import SIZE_STEP, SizeSteps
+from .progress import FIXED_STEPS, SizeSteps
 
 __all__ = ["Goal", "GoalCondition", "GoalScene", "SceneMatcher", "ToleranceMatcher", "as_goal", "goal_reached"]
 
@@ -99,18 +99,19 @@ class GoalScene:
         (*A wall turned away from is as far as it was*). The terms are added in name order: a sum in
         set order would differ in its last bits from one process to another (string hashing is
         salted), and so would the search's ties."""
+        sizes = FIXED_STEPS if steps is None else steps
         total = 0.0
         for name in sorted(observation.features.keys() | self.scene.features.keys()):
             seen, wanted = observation.feature(name), self.scene.feature(name)
             if seen is None and wanted is not None and last_seen is not None:
                 seen_before = last_seen.feature(name)
                 if seen_before is not None:
-                    total += 1.0 + _size_term(name, seen_before.size, wanted.size, steps)
+                    total += 1.0 + sizes.term(name, seen_before.size, wanted.size)
                     continue
             if seen is None or wanted is None:
                 total += 1.0
                 continue
-            total += _size_term(name, seen.size, wanted.size, steps)
+            total += sizes.term(name, seen.size, wanted.size)
             total += min(2.0, (abs(seen.x - wanted.x) + abs(seen.y - wanted.y)) / _POSITION_STEP)
         return total
 
@@ -135,13 +136,6 @@ class GoalCondition:
         """The number of atoms still false (an AND adds its parts, an OR takes its best); ``last_seen``
         and ``steps`` are not needed (a clause has no sizes)."""
         return _unmet(nnf(self.clause), observation)
-
-
-def _size_term(name: str, seen: float, wanted: float, steps: SizeSteps | None) -> float:
-    """How many 25 % steps (or learned ``steps``) a size is from the one wanted."""
-    if steps is not None:
-        return steps.term(name, seen, wanted)
-    return abs(math.log((seen + 1) / (wanted + 1))) / SIZE_STEP
 
 
 def _unmet(clause: Clause, observation: Observation) -> float:

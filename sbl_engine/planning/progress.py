@@ -29,7 +29,7 @@ from collections.abc import Iterable
 
 from sbl_rules import Observation
 
-__all__ = ["LEAST_STEP", "SIZE_STEP", "SizeSteps", "size_band"]
+__all__ = ["FIXED_STEPS", "LEAST_STEP", "SIZE_STEP", "SizeSteps", "size_band"]
 
 SIZE_STEP = math.log(1.25)
 """The estimate's fixed size step (a ratio of 25 %), and the width of a band of sizes."""
@@ -50,11 +50,11 @@ class SizeSteps:
     def __init__(self, experience: Iterable[tuple[Observation, str, Observation]]) -> None:
         changes: dict[tuple[str, int, str], list[float]] = defaultdict(list)
         for before, action, after in experience:
-            for name in sorted(before.features.keys() & after.features.keys()):
+            for name in before.features.keys() & after.features.keys():
                 was, became = before.features[name].size, after.features[name].size
                 changes[(name, size_band(was), action)].append(math.log((became + 1) / (was + 1)))
         self._steps: dict[tuple[str, int, int], float] = {}
-        for (name, band, _action), seen in sorted(changes.items()):
+        for (name, band, _action), seen in changes.items():
             typical = statistics.median(seen)
             if typical == 0:
                 continue
@@ -68,6 +68,12 @@ class SizeSteps:
         return SIZE_STEP if found is None else max(found, LEAST_STEP)
 
     def term(self, name: str, size: float, wanted: float) -> float:
-        """How many such steps ``size`` is from ``wanted`` (no bound, as the fixed size term)."""
-        need = abs(math.log((wanted + 1) / (size + 1)))
+        """How many such steps ``size`` is from ``wanted``, without bound (:data:`FIXED_STEPS`: in steps of 25 %)."""
+        need = abs(math.log((size + 1) / (wanted + 1)))
+        if not self._steps:
+            return need / SIZE_STEP
         return 0.0 if need == 0 else need / self.step(name, size, wanted)
+
+
+FIXED_STEPS = SizeSteps(())
+"""The estimate's default: no remembered instance, every size counted in steps of 25 %."""
