@@ -85,6 +85,7 @@ class Target:
     branching: bool = False
     detour_ends_in_view: bool = False
     size_steps: str = ROBOT_PLANNER.size_steps
+    approach: bool = False
 
 
 DEFAULT = Target()
@@ -129,6 +130,7 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         reasons=target.reasons,
         branching=Branching() if target.branching else None,
         detour_ends_in_view=target.detour_ends_in_view,
+        approach=target.approach,
     )
     if target.goal_after == 0:
         start = environment_for(target.world, preset(target.preset), seed).pose
@@ -260,6 +262,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
         + (" --branching" if target.branching else "")
         + (" --detour-ends-in-view" if target.detour_ends_in_view else "")
         + (f" --size-steps {target.size_steps}" if target.size_steps != DEFAULT.size_steps else "")
+        + (" --approach" if target.approach else "")
         + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
@@ -399,6 +402,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="sbl learn's --size-steps: what the goal's estimate counts a size's distance in (default: "
         f"{DEFAULT.size_steps})",
     )
+    parser.add_argument(
+        "--approach",
+        action="store_true",
+        help="sbl learn's --approach: after a search that finds no plan, the first step of the way to the "
+        "forecast it estimated nearest the goal",
+    )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
     parser.add_argument(
@@ -425,6 +434,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args.branching,
         args.detour_ends_in_view,
         args.size_steps,
+        args.approach,
     )
     try:
         data = report(target, args.seeds, args.workers, args.at_least)

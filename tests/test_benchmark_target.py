@@ -78,6 +78,21 @@ def test_detour_ends_in_view_reaches_the_run():
     assert (whole["surprises"], ended["surprises"]) == (40, 43)
 
 
+def test_approach_reaches_the_run_as_sbl_learn_runs_it(capsys):
+    """In 80 actions seed 21 reaches the goal at 75 taking the first step towards the forecast nearest the
+    goal after a search that found no plan, as ``sbl learn --approach`` runs it, and not at all with every
+    exploratory action drawn."""
+    toward = run_seed((Target(max_actions=80, approach=True), 21))
+    drawn = run_seed((Target(max_actions=80), 21))
+    assert (toward["goal_at"], drawn["goal_at"]) == (75, None)
+    argv = ["learn", "--seed", "21", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "80"]
+    assert sbl([*argv, "--approach", "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert {k: v for k, v in printed.items() if k != "seconds"} == {
+        k: v for k, v in toward.items() if k not in ("seconds", "distance_at_goal")
+    }
+
+
 def test_the_distance_is_from_the_goal_pose_where_the_goal_was_given():
     """Given at once, it is the start pose's distance; given after more actions than the run has, none."""
     from sbl_engine.experiments.presets import preset
@@ -142,6 +157,7 @@ def test_fewer_than_ten_seeds_are_not_judged():
     assert "--max-actions 400 --size-steps learned`" in markdown([run(0)], Target(size_steps="learned"))
     assert "--max-actions 400 --branching`" in markdown([run(0)], Target(branching=True))
     assert "--max-actions 400 --detour-ends-in-view`" in markdown([run(0)], Target(detour_ends_in_view=True))
+    assert "--max-actions 400 --approach`" in markdown([run(0)], Target(approach=True))
 
 
 def test_the_table_puts_each_seed_in_its_column():

@@ -158,13 +158,14 @@ def test_combinations_defaults_to_the_robots_planner():
 
 
 def test_section_viii_switches_and_the_detour_reach_the_run(monkeypatch, capsys):
-    """``sbl learn``'s ``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget`` (tuned) and
-    ``--detour-ends-in-view`` reach ``run_learning``; left out, the paper's learner and a whole detour."""
+    """``sbl learn``'s ``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget`` (tuned),
+    ``--detour-ends-in-view`` and ``--approach`` reach ``run_learning``; left out, the paper's learner, a whole
+    detour and drawn exploration."""
     import sbl_engine.experiments.run as run
     from sbl_engine.learner.branching import Branching
     from sbl_engine.learner.forgetting import Forgetting
 
-    names = ("branching", "priority_learning", "success_rates", "forgetting", "detour_ends_in_view")
+    names = ("branching", "priority_learning", "success_rates", "forgetting", "detour_ends_in_view", "approach")
     given = []
 
     def recording(**settings):
@@ -174,9 +175,9 @@ def test_section_viii_switches_and_the_detour_reach_the_run(monkeypatch, capsys)
     monkeypatch.setattr(run, "run_learning", recording)
     argv = ["learn", "--max-actions", "1", "--json"]
     switches = ["--branching", "--learn-priority", "--success-rates", "--forget", "--forget-min-trials", "4"]
-    assert main(argv) == main([*argv, *switches, "--detour-ends-in-view"]) == 0
+    assert main(argv) == main([*argv, *switches, "--detour-ends-in-view", "--approach"]) == 0
     capsys.readouterr()
     assert given == [
-        (None, None, False, None, False),
-        (Branching(), "action", True, Forgetting(min_trials=4), True),
+        (None, None, False, None, False, False),
+        (Branching(), "action", True, Forgetting(min_trials=4), True, True),
     ]

@@ -119,8 +119,9 @@ def test_bad_planner_options_exit_2_without_a_traceback(model_file, bad, capsys)
 
 
 def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, capsys):
-    """``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget`` and ``--detour-ends-in-view`` are
-    ``sbl learn``'s: given, they reach the run; left out, the run learns on as the paper's learner."""
+    """``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget``, ``--detour-ends-in-view`` and
+    ``--approach`` are ``sbl learn``'s: given, they reach the run; left out, the run learns on as the paper's
+    learner."""
     import sbl_engine.experiments.run as run
     from sbl_engine.learner.branching import Branching
     from sbl_engine.learner.forgetting import Forgetting
@@ -135,7 +136,18 @@ def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, c
     argv = ["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--max-actions", "1", "--json"]
     main(argv)
     switches = ["--branching", "--learn-priority", "operator", "--success-rates", "--forget"]
-    main([*argv, *switches, "--forget-threshold", "0.2", "--forget-min-trials", "5", "--detour-ends-in-view"])
+    main(
+        [
+            *argv,
+            *switches,
+            "--forget-threshold",
+            "0.2",
+            "--forget-min-trials",
+            "5",
+            "--detour-ends-in-view",
+            "--approach",
+        ]
+    )
     figures = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert given[0] == {
         "branching": None,
@@ -143,6 +155,7 @@ def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, c
         "success_rates": False,
         "forgetting": None,
         "detour_ends_in_view": False,
+        "approach": False,
     }
     assert given[1] == {
         "branching": Branching(),
@@ -150,11 +163,12 @@ def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, c
         "success_rates": True,
         "forgetting": Forgetting(threshold=0.2, min_trials=5),
         "detour_ends_in_view": True,
+        "approach": True,
     }
     assert set(figures["creation_priority"]) == set(load_model(model_file).actions)
 
 
-SWITCHES = ("branching", "priority_learning", "success_rates", "forgetting", "detour_ends_in_view")
+SWITCHES = ("branching", "priority_learning", "success_rates", "forgetting", "detour_ends_in_view", "approach")
 
 
 @pytest.mark.parametrize(("extra", "counted"), [([], False), (["--success-rates"], True)], ids=["without", "with"])

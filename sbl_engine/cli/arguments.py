@@ -12,6 +12,7 @@ __all__ = [
     "EXPLORE_BY",
     "REASONS",
     "UNTIL",
+    "add_approach",
     "add_beyond",
     "add_detour",
     "add_explore_by",
@@ -51,6 +52,16 @@ def add_detour(parser: argparse.ArgumentParser, resumed: str = "") -> None:
         action="store_true",
         help="end the exploration after failed plans as soon as a plan is found with every feature of the goal "
         "scene in view (default: the detour of 3 actions is taken whole)" + resumed,
+    )
+
+
+def add_approach(parser: argparse.ArgumentParser, resumed: str = "") -> None:
+    """Add ``--approach`` (``sbl learn``, ``sbl plan``); ``resumed`` ends its help."""
+    parser.add_argument(
+        "--approach",
+        action="store_true",
+        help="after a search that finds no plan, take the first step of the way to the forecast it estimated "
+        "nearest the goal (default: every exploratory action drawn at random)" + resumed,
     )
 
 

@@ -66,6 +66,7 @@ from sbl_rules import SblError
 
 from .arguments import (
     UNTIL,
+    add_approach,
     add_beyond,
     add_detour,
     add_explore_by,
@@ -134,6 +135,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     add_explore_by(parser, " (give it again with --resume)")
     add_reasons(parser, " (give it again with --resume)")
     add_detour(parser, " (give it again with --resume)")
+    add_approach(parser, " (give it again with --resume)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     add_beyond(parser, " (give it again with --resume)")
     parser.set_defaults(handler=learn)
@@ -176,6 +178,7 @@ def learn(args: argparse.Namespace) -> int:
             explore_by=args.explore_by,
             reasons=args.reasons,
             detour_ends_in_view=args.detour_ends_in_view,
+            approach=args.approach,
             **switches,
         )
         checkpointer.save(result.model(), result.actions)

@@ -307,6 +307,7 @@ def run_learning(
     explore_by: str = "effect",
     reasons: str = "evidence",
     detour_ends_in_view: bool = False,
+    approach: bool = False,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -366,6 +367,10 @@ def run_learning(
             every feature of the goal scene in view (``Agent(detour_ends_in_view=True)``; measured and not the
             robot's default, ``docs/algorithm.md``, *A detour ends at a plan with the goal in view*). A continued
             run must be given the same.
+        approach: at a search that finds no plan, exploration takes the first step of the way to the forecast
+            the search estimated nearest the goal (``Agent(approach=True)``; measured in session 26 and not the
+            robot's default, ``docs/algorithm.md``, *No plan, the first step towards the nearest forecast*). A
+            continued run must be given the same.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -404,6 +409,8 @@ def run_learning(
         settings["reach_by_plan"] = True
     if detour_ends_in_view:
         settings["detour_ends_in_view"] = True
+    if approach:
+        settings["approach"] = True
     settings.update(reliability_settings(success_rates, forgetting, planner if planner is not None else ROBOT_PLANNER))
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)

@@ -23,7 +23,9 @@ Each :meth:`Agent.step` performs one action:
    for ``detour`` actions before it plans again, so that learning can mend the
    rules the plans relied on; with ``detour_ends_in_view``, a plan found on the
    detour while every feature of the goal scene is in view ends it (such a plan
-   counts on no hope);
+   counts on no hope); with ``approach``, the action after a search that found
+   no plan is the first step of the way to the forecast the search estimated
+   nearest the goal, when there is one nearer than now;
 6. when the goal is seen, it is reached and cleared.
 
 Goals may be given before, during or after learning and changed at any time
@@ -152,6 +154,11 @@ class Agent:
             it is out of view, then plans back to it: the paper's criterion of success, "a feasible
             plan ... without any random actions" (section VII.A). Off (default), a goal seen is
             reached however it was seen. Not saved: give it again to :meth:`resume`.
+        approach: at a search that finds no plan, the exploratory action is the first step of the way to the
+            forecast the search estimated nearest the goal, when one counts on no feature out of view and
+            is estimated nearer than now (:attr:`~sbl_engine.planning.SearchResult.closest`); otherwise, and
+            on the rest of a detour, exploration draws as set. Off (default), every exploratory action is
+            drawn, as the paper's robot does. Not saved: give it again to :meth:`resume`.
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -186,6 +193,7 @@ class Agent:
         success_rates: bool = False,
         forgetting: Forgetting | None = None,
         reach_by_plan: bool = False,
+        approach: bool = False,
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
@@ -228,6 +236,8 @@ class Agent:
         self._detour_ends_in_view = detour_ends_in_view
         self._detour_began_in_view = False
         self._reach_by_plan = reach_by_plan
+        self._approach = approach
+        self._toward: PlanStep | None = None
         self._setbacks = 0
         self._exploring = 0
         self._subscribers: list[Subscriber] = []
@@ -466,9 +476,12 @@ class Agent:
         elif self._goal is not None:
             self._ensure_plan(step, before, events)
         plan_step = self._plan[0] if self._plan else None
+        toward, self._toward = self._toward, None
         source: Source
         if plan_step is not None:
             recommended, source = plan_step.action, "plan"
+        elif toward is not None:
+            recommended, source, self._pending = toward.action, "explore", (None, 0)
         else:
             recommended, self._pending = explore(self._exploration, self._rng, self._drawn(), self._pending)
             source = "explore"
@@ -519,6 +532,8 @@ class Agent:
         )
         if result.plan is None or not result.plan.steps:
             self._plan_failed = (fingerprint, before)
+            if self._approach and result.closest is not None and result.closest.steps:
+                self._toward = result.closest.steps[0]
             self._publish(events, PlanNotFound(step, result.expanded))
             if setback:
                 self._setback()

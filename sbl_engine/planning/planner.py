@@ -167,10 +167,18 @@ DEFAULT_SETTINGS = PlannerSettings()
 
 @dataclass(frozen=True, slots=True)
 class SearchResult:
-    """The plan found (or ``None``) and how many nodes were expanded."""
+    """The plan found (or ``None``), how many nodes were expanded, and, when no plan was found, the way
+    to the forecast the search estimated nearest the goal.
+
+    ``closest`` is the way to the node of least estimate among those that count on no feature out of
+    view at the start (nothing appeared along the way), when that estimate is below the start's; else
+    ``None``. It is not a plan: it ends where the goal is not, and it is what an agent may explore along
+    (``Agent(approach=True)``).
+    """
 
     plan: Plan | None
     expanded: int
+    closest: Plan | None = None
 
 
 class RuleIndex(Protocol):
@@ -381,6 +389,7 @@ def search(
     expanded = 0
     doubt: dict[_Key, float] = {root: 0.0}
     in_view = frozenset(start.features)
+    nearest_key, nearest_estimate = None, target.judge(root)[1]
     while frontier and expanded < settings.budget:
         _, cost, _, key, is_goal = heapq.heappop(frontier)
         if cost > best[key]:
@@ -398,12 +407,14 @@ def search(
             best[reached] = cost + 1
             parent[reached] = (key, step)
             done, weight = target.judge(reached)
+            if not done and not reached[2] and weight < nearest_estimate:
+                nearest_key, nearest_estimate = reached, weight
             if settings.reliability_cost:
                 doubt[reached] = extra
                 weight += extra
             heapq.heappush(frontier, (cost + 1 + weight, cost + 1, counter, reached, done))
             counter += 1
-    return SearchResult(None, expanded)
+    return SearchResult(None, expanded, _unwind(parent, nearest_key) if nearest_key is not None else None)
 
 
 def _doubt(index: RuleIndex, step: PlanStep) -> float:

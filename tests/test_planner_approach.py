@@ -1,0 +1,117 @@
+"""A search that finds no plan still tells the way to its forecast estimated nearest the goal
+(``SearchResult.closest``), and an agent with ``approach`` explores along it."""
+
+from hypothesis import given, settings
+
+from sbl_engine.learner import ActionChosen, Agent, PlanNotFound
+from sbl_engine.planning import GoalScene, PlannerSettings, search
+from sbl_engine.symbolic_world import SymbolicWorld
+from sbl_rules import Condition, Observation, Prediction, Rule
+from sbl_rules.strategies import observations
+
+RED = Condition("RedWall", "%")
+
+
+def _wall(size, x=160):
+    return Observation({"RedWall": (size, x, 70)})
+
+
+APPROACH = [
+    Rule("1", RED, "F", Prediction("RedWall", ">"), before_past=_wall(1000), after_past=_wall(2000)),
+    Rule("2", RED, "L", Prediction("RedWall", "x>"), before_past=_wall(1000), after_past=_wall(1000, 180)),
+    Rule("3", RED, "R", Prediction("RedWall", "x<"), before_past=_wall(1000), after_past=_wall(1000, 140)),
+]
+FAR_GOAL = GoalScene(_wall(12000))
+
+
+def test_a_search_out_of_budget_gives_the_way_to_its_nearest_forecast():
+    """Ten steps forward reach the goal; three expansions find only the start of the approach."""
+    found = search(APPROACH, _wall(1000), FAR_GOAL, ("L", "R", "F"), settings=PlannerSettings(budget=3))
+    assert found.plan is None and found.closest is not None
+    assert found.closest.actions == ("F",) * len(found.closest) and len(found.closest) >= 2
+    last = found.closest.steps[-1].expected
+    assert FAR_GOAL.estimate(last, _wall(1000)) < FAR_GOAL.estimate(_wall(1000))
+
+
+def test_a_search_that_finds_a_plan_gives_no_way_but_the_plan():
+    found = search(APPROACH, _wall(1000), FAR_GOAL, ("L", "R", "F"), settings=PlannerSettings(budget=30))
+    assert found.plan is not None and found.closest is None
+
+
+def test_no_way_is_given_when_no_forecast_looks_nearer_than_the_start():
+    """Only turns, each moving the wall off the scene's place, and a drive that shrinks it."""
+    away = [
+        APPROACH[1],
+        APPROACH[2],
+        Rule("4", RED, "B", Prediction("RedWall", "<"), before_past=_wall(2000), after_past=_wall(1000)),
+    ]
+    found = search(away, _wall(1000), FAR_GOAL, ("L", "R", "B"), settings=PlannerSettings(budget=20))
+    assert found.plan is None and found.closest is None
+
+
+def test_a_way_that_counts_on_a_feature_out_of_view_is_not_given():
+    """A turn that makes the goal's wall appear is a hope, not a way, however near it looks (the floor, ten
+    times bigger in the scene, is what no forecast brings nearer)."""
+    floor = Observation({"WhiteFloor": (20000, 160, 200)})
+    scene = GoalScene(Observation({"RedWall": (12000, 160, 70), "WhiteFloor": (200000, 160, 200)}))
+    appear = Rule(
+        "1",
+        Condition("WhiteFloor", "%"),
+        "L",
+        Prediction("RedWall", "%"),
+        before_past=floor,
+        after_past=Observation({"RedWall": (1000, 160, 70), "WhiteFloor": (20000, 160, 200)}),
+    )
+    found = search([appear], floor, scene, ("L",), settings=PlannerSettings(budget=5))
+    turned = Observation({"RedWall": (12000, 160, 70), "WhiteFloor": (20000, 160, 200)})
+    assert scene.estimate(turned, floor) < scene.estimate(floor)
+    assert found.plan is None and found.closest is None
+
+
+@settings(max_examples=100, deadline=None)
+@given(observations(), observations())
+def test_the_way_ends_nearer_than_it_starts_and_counts_on_nothing_unseen(start, scene):
+    """Whatever the rules, a way given ends at a forecast estimated nearer than the start, with no feature
+    that was out of view at the start."""
+    goal = GoalScene(scene)
+    found = search(APPROACH, start, goal, ("L", "R", "F"), settings=PlannerSettings(budget=4))
+    if found.closest is None:
+        return
+    assert found.plan is None and found.closest.steps
+    end = found.closest.steps[-1].expected
+    assert goal.estimate(end, start) < goal.estimate(start)
+    assert end.features.keys() <= start.features.keys()
+
+
+def _far_goal_agent(approach):
+    """An agent that learned the symbolic world, given a goal beyond any plan its tiny budget can find."""
+    world = SymbolicWorld(pose=(2, 3, 0))
+    learner = Agent(world, seed=0)
+    learner.run(200)
+    goal = world.scene_at((4, 5, 4))
+    world.pose = (0, 0, 0)
+    learner.observe()
+    tight = PlannerSettings(budget=2)
+    agent = Agent.resume(learner.to_model(), learner.state(), world, planner=tight, approach=approach)
+    agent.set_goal(goal)
+    return agent, goal, tight
+
+
+def test_at_a_failed_search_the_agent_explores_along_the_way_to_the_nearest_forecast():
+    agent, goal, tight = _far_goal_agent(approach=True)
+    before, state = agent.observation, agent.state()
+    found = search(agent.memory, before, GoalScene(goal), agent.actions, settings=tight, experience=state.experience)
+    assert found.plan is None and found.closest is not None
+    events = agent.step()
+    (chosen,) = [e for e in events if isinstance(e, ActionChosen)]
+    assert any(isinstance(e, PlanNotFound) for e in events)
+    assert chosen.source == "explore" and chosen.action == found.closest.steps[0].action
+
+
+def test_a_failed_search_is_a_setback_with_or_without_approach():
+    """The switch changes which action follows a failed search, not how failures are counted."""
+    plain, _, _ = _far_goal_agent(approach=False)
+    toward, _, _ = _far_goal_agent(approach=True)
+    plain.step()
+    toward.step()
+    assert plain.state().setbacks == toward.state().setbacks == 1
