@@ -532,7 +532,7 @@ class Agent:
         )
         if result.plan is None or not result.plan.steps:
             self._plan_failed = (fingerprint, before)
-            if self._approach and result.closest is not None and result.closest.steps:
+            if self._approach and setback and result.closest is not None and result.closest.steps:
                 self._toward = result.closest.steps[0]
             self._publish(events, PlanNotFound(step, result.expanded))
             if setback:
