@@ -389,7 +389,7 @@ def search(
     expanded = 0
     doubt: dict[_Key, float] = {root: 0.0}
     in_view = frozenset(start.features)
-    nearest_key, nearest_estimate = None, target.judge(root)[1]
+    closest_key, closest_estimate = None, target.judge(root)[1]
     while frontier and expanded < settings.budget:
         _, cost, _, key, is_goal = heapq.heappop(frontier)
         if cost > best[key]:
@@ -407,14 +407,14 @@ def search(
             best[reached] = cost + 1
             parent[reached] = (key, step)
             done, weight = target.judge(reached)
-            if not done and not reached[2] and weight < nearest_estimate:
-                nearest_key, nearest_estimate = reached, weight
+            if not done and not reached[2] and weight < closest_estimate:
+                closest_key, closest_estimate = reached, weight
             if settings.reliability_cost:
                 doubt[reached] = extra
                 weight += extra
             heapq.heappush(frontier, (cost + 1 + weight, cost + 1, counter, reached, done))
             counter += 1
-    return SearchResult(None, expanded, _unwind(parent, nearest_key) if nearest_key is not None else None)
+    return SearchResult(None, expanded, _unwind(parent, closest_key) if closest_key is not None else None)
 
 
 def _doubt(index: RuleIndex, step: PlanStep) -> float:
