@@ -52,7 +52,7 @@ from typing import Any  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sbl_engine.cli.arguments import EXPLORE_BY, REASONS, positive, share  # noqa: E402
+from sbl_engine.cli.arguments import APPROACH, EXPLORE_BY, REASONS, positive, share  # noqa: E402
 from sbl_engine.experiments.presets import preset  # noqa: E402
 from sbl_engine.experiments.run import ROBOT_PLANNER, environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
@@ -85,7 +85,7 @@ class Target:
     branching: bool = False
     detour_ends_in_view: bool = False
     size_steps: str = ROBOT_PLANNER.size_steps
-    approach: bool = False
+    approach: str = APPROACH[0]
 
 
 DEFAULT = Target()
@@ -262,7 +262,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
         + (" --branching" if target.branching else "")
         + (" --detour-ends-in-view" if target.detour_ends_in_view else "")
         + (f" --size-steps {target.size_steps}" if target.size_steps != DEFAULT.size_steps else "")
-        + (" --approach" if target.approach else "")
+        + (f" --approach {target.approach}" if target.approach != DEFAULT.approach else "")
         + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
@@ -404,9 +404,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     parser.add_argument(
         "--approach",
-        action="store_true",
+        nargs="?",
+        choices=APPROACH,
+        default=DEFAULT.approach,
+        const="any",
         help="sbl learn's --approach: after a search that finds no plan, the first step of the way to the "
-        "forecast it estimated nearest the goal",
+        "forecast it estimated nearest the goal keeping the goal scene in view (in-view, the default) or any "
+        "(any, the same as --approach alone), or every exploratory action drawn (off)",
     )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")

@@ -71,25 +71,40 @@ def test_a_seed_runs_as_sbl_learn_json_runs_it(seed, capsys):
 
 
 def test_detour_ends_in_view_reaches_the_run():
-    """In 80 actions seed 16 is surprised 43 times when a detour ends at a plan found with the goal's features
+    """In 80 actions seed 16 is surprised 44 times when a detour ends at a plan found with the goal's features
     in view, and 40 times when its detours are taken whole."""
     whole = run_seed((Target(max_actions=80), 16))
     ended = run_seed((Target(max_actions=80, detour_ends_in_view=True), 16))
-    assert (whole["surprises"], ended["surprises"]) == (40, 43)
+    assert (whole["surprises"], ended["surprises"]) == (40, 44)
 
 
 def test_approach_reaches_the_run_as_sbl_learn_runs_it(capsys):
     """In 80 actions seed 21 reaches the goal at 75 taking the first step towards the forecast nearest the
     goal after a search that found no plan, as ``sbl learn --approach`` runs it, and not at all with every
     exploratory action drawn."""
-    toward = run_seed((Target(max_actions=80, approach=True), 21))
-    drawn = run_seed((Target(max_actions=80), 21))
+    toward = run_seed((Target(max_actions=80, approach="any"), 21))
+    drawn = run_seed((Target(max_actions=80, approach="off"), 21))
     assert (toward["goal_at"], drawn["goal_at"]) == (75, None)
     argv = ["learn", "--seed", "21", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "80"]
     assert sbl([*argv, "--approach", "--json"]) == 0
     printed = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert {k: v for k, v in printed.items() if k != "seconds"} == {
         k: v for k, v in toward.items() if k not in ("seconds", "distance_at_goal")
+    }
+
+
+def test_the_approach_in_view_is_the_default_and_reaches_the_run_as_sbl_learn_runs_it(capsys):
+    """In 90 actions seed 1038 reaches the goal at 81 stepping towards the nearest forecast that keeps the goal
+    scene in view after a search that found no plan (the default, ``--approach in-view``), and not at all with
+    every exploratory action drawn (``--approach off``; it reaches the goal at 145 in 400)."""
+    in_view = run_seed((Target(max_actions=90), 1038))
+    drawn = run_seed((Target(max_actions=90, approach="off"), 1038))
+    assert Target().approach == "in-view" and (in_view["goal_at"], drawn["goal_at"]) == (81, None)
+    argv = ["learn", "--seed", "1038", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "90"]
+    assert sbl([*argv, "--approach", "in-view", "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert {k: v for k, v in printed.items() if k != "seconds"} == {
+        k: v for k, v in in_view.items() if k not in ("seconds", "distance_at_goal")
     }
 
 
@@ -157,7 +172,8 @@ def test_fewer_than_ten_seeds_are_not_judged():
     assert "--max-actions 400 --size-steps learned`" in markdown([run(0)], Target(size_steps="learned"))
     assert "--max-actions 400 --branching`" in markdown([run(0)], Target(branching=True))
     assert "--max-actions 400 --detour-ends-in-view`" in markdown([run(0)], Target(detour_ends_in_view=True))
-    assert "--max-actions 400 --approach`" in markdown([run(0)], Target(approach=True))
+    assert "--max-actions 400 --approach any`" in markdown([run(0)], Target(approach="any"))
+    assert "--max-actions 400 --approach off`" in markdown([run(0)], Target(approach="off"))
 
 
 def test_the_table_puts_each_seed_in_its_column():

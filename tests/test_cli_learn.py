@@ -104,6 +104,7 @@ def test_interactive_enter_confirms_the_recommended_action(monkeypatch, capsys):
         (["--budget", "0"], "expected a whole number 1 or more"),
         (["--budget", "many"], "expected a whole number 1 or more"),
         (["--goal", "(OBJ1, %, 0)", "--goal-scene", "red-blue"], "not allowed with argument"),
+        (["--approach", "yes"], "invalid choice"),
     ],
 )
 def test_bad_arguments_are_usage_errors(argv, message, capsys):
@@ -160,7 +161,7 @@ def test_combinations_defaults_to_the_robots_planner():
 def test_section_viii_switches_and_the_detour_reach_the_run(monkeypatch, capsys):
     """``sbl learn``'s ``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget`` (tuned),
     ``--detour-ends-in-view`` and ``--approach`` reach ``run_learning``; left out, the paper's learner, a whole
-    detour and drawn exploration."""
+    detour and the robot's approach in view."""
     import sbl_engine.experiments.run as run
     from sbl_engine.learner.branching import Branching
     from sbl_engine.learner.forgetting import Forgetting
@@ -176,8 +177,10 @@ def test_section_viii_switches_and_the_detour_reach_the_run(monkeypatch, capsys)
     argv = ["learn", "--max-actions", "1", "--json"]
     switches = ["--branching", "--learn-priority", "--success-rates", "--forget", "--forget-min-trials", "4"]
     assert main(argv) == main([*argv, *switches, "--detour-ends-in-view", "--approach"]) == 0
+    assert main([*argv, "--approach", "off"]) == 0
     capsys.readouterr()
     assert given == [
-        (None, None, False, None, False, False),
-        (Branching(), "action", True, Forgetting(min_trials=4), True, True),
+        (None, None, False, None, False, "in-view"),
+        (Branching(), "action", True, Forgetting(min_trials=4), True, "any"),
+        (None, None, False, None, False, "off"),
     ]

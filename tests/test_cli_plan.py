@@ -121,7 +121,7 @@ def test_bad_planner_options_exit_2_without_a_traceback(model_file, bad, capsys)
 def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, capsys):
     """``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget``, ``--detour-ends-in-view`` and
     ``--approach`` are ``sbl learn``'s: given, they reach the run; left out, the run learns on as the paper's
-    learner."""
+    learner, with the robot's approach in view."""
     import sbl_engine.experiments.run as run
     from sbl_engine.learner.branching import Branching
     from sbl_engine.learner.forgetting import Forgetting
@@ -155,7 +155,7 @@ def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, c
         "success_rates": False,
         "forgetting": None,
         "detour_ends_in_view": False,
-        "approach": False,
+        "approach": "in-view",
     }
     assert given[1] == {
         "branching": Branching(),
@@ -163,7 +163,7 @@ def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, c
         "success_rates": True,
         "forgetting": Forgetting(threshold=0.2, min_trials=5),
         "detour_ends_in_view": True,
-        "approach": True,
+        "approach": "any",
     }
     assert set(figures["creation_priority"]) == set(load_model(model_file).actions)
 

@@ -1,12 +1,13 @@
 """A search that finds no plan still tells the way to its forecast estimated nearest the goal
 (``SearchResult.closest``), and an agent with ``approach`` explores along it."""
 
+import pytest
 from hypothesis import given, settings
 
 from sbl_engine.learner import ActionChosen, Agent, PlanNotFound
 from sbl_engine.planning import GoalScene, PlannerSettings, search
 from sbl_engine.symbolic_world import SymbolicWorld
-from sbl_rules import Condition, Observation, Prediction, Rule
+from sbl_rules import Condition, ModelError, Observation, Prediction, Rule
 from sbl_rules.strategies import observations
 
 RED = Condition("RedWall", "%")
@@ -83,13 +84,15 @@ def test_the_way_ends_nearer_than_it_starts_and_counts_on_nothing_unseen(start, 
     assert end.features.keys() <= start.features.keys()
 
 
-def _far_goal_agent(approach):
-    """An agent that learned the symbolic world, given a goal beyond any plan its tiny budget can find."""
+def _far_goal_agent(approach, start=(0, 0, 0), at=(4, 5, 4)):
+    """An agent that learned the symbolic world, put at ``start`` and given the scene at ``at``, beyond any
+    plan its tiny budget can find (from the default start, facing the red wall, the scene's green wall is
+    out of view)."""
     world = SymbolicWorld(pose=(2, 3, 0))
     learner = Agent(world, seed=0)
     learner.run(200)
-    goal = world.scene_at((4, 5, 4))
-    world.pose = (0, 0, 0)
+    goal = world.scene_at(at)
+    world.pose = start
     learner.observe()
     tight = PlannerSettings(budget=2)
     agent = Agent.resume(learner.to_model(), learner.state(), world, planner=tight, approach=approach)
@@ -98,7 +101,7 @@ def _far_goal_agent(approach):
 
 
 def test_at_a_failed_search_the_agent_explores_along_the_way_to_the_nearest_forecast():
-    agent, goal, tight = _far_goal_agent(approach=True)
+    agent, goal, tight = _far_goal_agent(approach="any")
     before, state = agent.observation, agent.state()
     found = search(agent.memory, before, GoalScene(goal), agent.actions, settings=tight, experience=state.experience)
     assert found.plan is None and found.closest is not None
@@ -110,8 +113,91 @@ def test_at_a_failed_search_the_agent_explores_along_the_way_to_the_nearest_fore
 
 def test_a_failed_search_is_a_setback_with_or_without_approach():
     """The switch changes which action follows a failed search, not how failures are counted."""
-    plain, _, _ = _far_goal_agent(approach=False)
-    toward, _, _ = _far_goal_agent(approach=True)
+    plain, _, _ = _far_goal_agent(approach="off")
+    toward, _, _ = _far_goal_agent(approach="any")
     plain.step()
     toward.step()
     assert plain.state().setbacks == toward.state().setbacks == 1
+
+
+def test_with_the_goal_scene_in_view_the_way_in_view_is_the_nearest_way():
+    found = search(APPROACH, _wall(1000), FAR_GOAL, ("L", "R", "F"), settings=PlannerSettings(budget=3))
+    assert found.closest_in_view is not None and found.closest_in_view == found.closest
+
+
+def test_without_the_goal_scene_in_view_a_turn_from_walls_it_has_not_is_no_way_in_view():
+    """Facing a green wall, with the scene's red one out of view: turning the green wall out of view is
+    estimated a step nearer (one feature fewer that the scene has not), and is a way only for ``any``."""
+    green = Observation({"GreenWall": (3000, 160, 70)})
+    turn = Rule(
+        "1",
+        Condition("GreenWall", "%"),
+        "L",
+        Prediction("GreenWall", "~"),
+        before_past=green,
+        after_past=Observation({}),
+    )
+    found = search([turn], green, FAR_GOAL, ("L",), settings=PlannerSettings(budget=5))
+    assert found.plan is None and found.closest is not None and found.closest.actions == ("L",)
+    assert found.closest_in_view is None
+
+
+@settings(max_examples=100, deadline=None)
+@given(observations(), observations())
+def test_the_way_in_view_keeps_the_scene_in_view_and_is_no_nearer_than_the_nearest_way(start, scene):
+    goal = GoalScene(scene)
+    found = search(APPROACH, start, goal, ("L", "R", "F"), settings=PlannerSettings(budget=4))
+    if found.closest_in_view is None:
+        return
+    assert found.closest is not None and found.plan is None
+    end = found.closest_in_view.steps[-1].expected
+    assert scene.features.keys() <= start.features.keys() and scene.features.keys() <= end.features.keys()
+    assert goal.estimate(found.closest.steps[-1].expected, start) <= goal.estimate(end, start) < goal.estimate(start)
+
+
+def _first_action(agent):
+    (chosen,) = [e for e in agent.step() if isinstance(e, ActionChosen)]
+    return chosen
+
+
+def test_with_the_goal_scene_out_of_view_the_agent_approaching_in_view_draws_as_without_approach():
+    """The nearest forecast turns the red wall out of view; ``in-view`` draws instead, as ``off`` does."""
+    agent, goal, tight = _far_goal_agent(approach="in-view")
+    found = search(
+        agent.memory,
+        agent.observation,
+        GoalScene(goal),
+        agent.actions,
+        settings=tight,
+        experience=agent.state().experience,
+    )
+    assert found.closest is not None and found.closest_in_view is None
+    plain, _, _ = _far_goal_agent(approach="off")
+    toward, _, _ = _far_goal_agent(approach="any")
+    assert toward.observation == agent.observation
+    assert _first_action(toward).action == found.closest.steps[0].action
+    chosen, drawn = _first_action(agent), _first_action(plain)
+    assert (chosen.source, chosen.action) == ("explore", drawn.action)
+    assert agent.state() == plain.state()
+
+
+def test_with_the_goal_scene_in_view_the_agent_approaching_in_view_steps_along_the_way_in_view():
+    """Four cells from the red wall, the scene one cell from it: the way in view drives at the wall."""
+    agent, goal, tight = _far_goal_agent(approach="in-view", start=(0, 5, 0), at=(0, 1, 0))
+    found = search(
+        agent.memory,
+        agent.observation,
+        GoalScene(goal),
+        agent.actions,
+        settings=tight,
+        experience=agent.state().experience,
+    )
+    assert found.plan is None and found.closest_in_view is not None
+    chosen = _first_action(agent)
+    assert (chosen.source, chosen.action) == ("explore", found.closest_in_view.steps[0].action)
+    assert chosen.action == SymbolicWorld().label("forward")
+
+
+def test_an_unknown_approach_is_refused():
+    with pytest.raises(ModelError, match="unknown approach"):
+        Agent(SymbolicWorld(), approach=True)

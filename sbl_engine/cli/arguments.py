@@ -9,6 +9,7 @@ if TYPE_CHECKING:
     from sbl_engine.planning.planner import PlannerSettings
 
 __all__ = [
+    "APPROACH",
     "EXPLORE_BY",
     "REASONS",
     "UNTIL",
@@ -55,13 +56,22 @@ def add_detour(parser: argparse.ArgumentParser, resumed: str = "") -> None:
     )
 
 
+APPROACH = ("in-view", "off", "any")
+"""``--approach``' choices, the default first: ``Agent(approach=...)``; ``--approach`` alone is ``any``."""
+
+
 def add_approach(parser: argparse.ArgumentParser, resumed: str = "") -> None:
-    """Add ``--approach`` (``sbl learn``, ``sbl plan``); ``resumed`` ends its help."""
+    """Add ``--approach [in-view|off|any]`` (``sbl learn``, ``sbl plan``); ``resumed`` ends its help."""
     parser.add_argument(
         "--approach",
-        action="store_true",
+        nargs="?",
+        choices=APPROACH,
+        default=APPROACH[0],
+        const="any",
         help="after a search that finds no plan, take the first step of the way to the forecast it estimated "
-        "nearest the goal (default: every exploratory action drawn at random)" + resumed,
+        "nearest the goal among those that keep the goal scene's features all in view (in-view, the default), "
+        "or among all (any, the same as --approach alone), or draw every exploratory action at random, as the "
+        "paper's robot (off)" + resumed,
     )
 
 

@@ -237,6 +237,7 @@ def _agent(robot: Robot, chosen: Preset, seed: int, settings: Mapping[str, Any])
         world=robot.world.name,
         exploration="random" if chosen.selection == "random" else "biased",
         explore_by="effect",
+        approach="in-view",
         operator=scripted_operator(seed) if chosen.selection == "human" else None,
         significance=robot_significance(robot),
         matcher=matcher,

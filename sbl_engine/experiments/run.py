@@ -307,7 +307,7 @@ def run_learning(
     explore_by: str = "effect",
     reasons: str = "evidence",
     detour_ends_in_view: bool = False,
-    approach: bool = False,
+    approach: str = "in-view",
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -368,9 +368,11 @@ def run_learning(
             robot's default, ``docs/algorithm.md``, *A detour ends at a plan with the goal in view*). A continued
             run must be given the same.
         approach: at a search that finds no plan, exploration takes the first step of the way to the forecast
-            the search estimated nearest the goal (``Agent(approach=True)``; measured in session 26 and not the
-            robot's default, ``docs/algorithm.md``, *No plan, the first step towards the nearest forecast*). A
-            continued run must be given the same.
+            the search estimated nearest the goal (``Agent(approach=...)``): ``"in-view"`` (default, the robot's
+            since session 27), the nearest that keeps every feature of the goal scene in view; ``"any"``, any such
+            forecast (measured in session 26 and not kept); ``"off"``, drawn, as the paper's robot
+            (``docs/algorithm.md``, *No plan, the first step towards the nearest forecast in view*). A continued
+            run must be given the same.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
@@ -409,8 +411,8 @@ def run_learning(
         settings["reach_by_plan"] = True
     if detour_ends_in_view:
         settings["detour_ends_in_view"] = True
-    if approach:
-        settings["approach"] = True
+    if approach != "off":
+        settings["approach"] = approach
     settings.update(reliability_settings(success_rates, forgetting, planner if planner is not None else ROBOT_PLANNER))
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)

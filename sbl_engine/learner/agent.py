@@ -25,7 +25,8 @@ Each :meth:`Agent.step` performs one action:
    detour while every feature of the goal scene is in view ends it (such a plan
    counts on no hope); with ``approach``, the action after a search that found
    no plan is the first step of the way to the forecast the search estimated
-   nearest the goal, when there is one nearer than now;
+   nearest the goal, when there is one nearer than now (with ``"in-view"``, one
+   that keeps the goal scene's features all in view);
 6. when the goal is seen, it is reached and cleared.
 
 Goals may be given before, during or after learning and changed at any time
@@ -71,7 +72,16 @@ from .priority import OperatorRecord
 from .state import COUNTED, Counters, LearnerState, generator, generator_fields
 from .surprise import EXACT, Significance
 
-__all__ = ["EXPLORE_BY", "FAILED_TRANSITIONS", "PRIORITY_LEARNING", "REASONS", "SEPARATION", "Agent", "Subscriber"]
+__all__ = [
+    "APPROACH",
+    "EXPLORE_BY",
+    "FAILED_TRANSITIONS",
+    "PRIORITY_LEARNING",
+    "REASONS",
+    "SEPARATION",
+    "Agent",
+    "Subscriber",
+]
 
 REASONS = ("evidence", "separating", "first")
 """How splitting and refinement may choose their reason (:mod:`.evidence`)."""
@@ -84,6 +94,10 @@ PRIORITY_LEARNING = ("operator", "action")
 
 EXPLORE_BY = ("action", "effect")
 """What exploration draws equally often while a goal stands: every action, or every group of alike effects."""
+
+APPROACH = ("off", "any", "in-view")
+"""After a search that finds no plan, whether exploration steps towards the search's nearest forecast: never
+(the paper's robot), any such forecast, or one that keeps the goal scene in view."""
 
 FAILED_TRANSITIONS = 64
 """How many plan steps that diverged the agent remembers, to plan around them (the oldest go first)."""
@@ -156,9 +170,13 @@ class Agent:
             reached however it was seen. Not saved: give it again to :meth:`resume`.
         approach: at a search that finds no plan, the exploratory action is the first step of the way to the
             forecast the search estimated nearest the goal, when one counts on no feature out of view and
-            is estimated nearer than now (:attr:`~sbl_engine.planning.SearchResult.closest`); otherwise, and
-            on the rest of a detour, exploration draws as set. Off (default), every exploratory action is
-            drawn, as the paper's robot does. Not saved: give it again to :meth:`resume`.
+            is estimated nearer than now: with ``"any"``, any such forecast
+            (:attr:`~sbl_engine.planning.SearchResult.closest`); with ``"in-view"``, one in which every
+            feature of the goal scene is in view, as at the start
+            (:attr:`~sbl_engine.planning.SearchResult.closest_in_view`). Otherwise, and on the rest of a
+            detour, exploration draws as set. ``"off"`` (default): every exploratory action is drawn, as
+            the paper's robot does (the simulated robot's runs, :func:`~sbl_engine.experiments.run_learning`,
+            take ``"in-view"``). Not saved: give it again to :meth:`resume`.
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -193,12 +211,14 @@ class Agent:
         success_rates: bool = False,
         forgetting: Forgetting | None = None,
         reach_by_plan: bool = False,
-        approach: bool = False,
+        approach: str = "off",
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
         if explore_by not in EXPLORE_BY:
             raise ModelError(f"unknown explore_by {explore_by!r}: expected one of {list(EXPLORE_BY)}")
+        if approach not in APPROACH:
+            raise ModelError(f"unknown approach {approach!r}: expected one of {list(APPROACH)}")
         if reasons not in REASONS:
             raise ModelError(f"unknown reasons {reasons!r}: expected one of {list(REASONS)}")
         if priority_learning is not None and priority_learning not in PRIORITY_LEARNING:
@@ -532,8 +552,9 @@ class Agent:
         )
         if result.plan is None or not result.plan.steps:
             self._plan_failed = (fingerprint, before)
-            if self._approach and setback and result.closest is not None and result.closest.steps:
-                self._toward = result.closest.steps[0]
+            way = {"any": result.closest, "in-view": result.closest_in_view}.get(self._approach)
+            if setback and way is not None and way.steps:
+                self._toward = way.steps[0]
             self._publish(events, PlanNotFound(step, result.expanded))
             if setback:
                 self._setback()

@@ -173,12 +173,18 @@ class SearchResult:
     ``closest`` is the way to the node of least estimate among those that count on no feature out of
     view at the start (nothing appeared along the way), when that estimate is below the start's; else
     ``None``. It is not a plan: it ends where the goal is not, and it is what an agent may explore along
-    (``Agent(approach=True)``).
+    (``Agent(approach="any")``). ``closest_in_view`` is the same among the nodes that also keep every
+    feature of the goal scene in view (so the start saw them all; a condition goal has no scene, and its
+    ways are ``closest``'s). Without the scene in view the estimate knows nothing of how far its features
+    are (each costs 1), and what a forecast can lower is the count of features in view that the scene has
+    not: a turn to face fewer of them looks nearer, and is no step towards the goal
+    (``Agent(approach="in-view")``, the robot's default).
     """
 
     plan: Plan | None
     expanded: int
     closest: Plan | None = None
+    closest_in_view: Plan | None = None
 
 
 class RuleIndex(Protocol):
@@ -332,6 +338,10 @@ class _Target:
         self.scene = goal.scene if isinstance(goal, GoalScene) else None
         self._judged: dict[tuple[Observation, frozenset[str]], tuple[bool, float]] = {}
 
+    def in_view(self, node: Observation) -> bool:
+        """Whether every feature of the goal scene is in view in ``node`` (always, for a condition goal)."""
+        return self.scene is None or self.scene.features.keys() <= node.features.keys()
+
     def judge(self, key: _Key) -> tuple[bool, float]:
         """Whether ``key`` reaches the goal, and its price (if it does) or its estimate (if not)."""
         node, _, guessed = key
@@ -390,6 +400,7 @@ def search(
     doubt: dict[_Key, float] = {root: 0.0}
     in_view = frozenset(start.features)
     closest_key, closest_estimate = None, target.judge(root)[1]
+    in_view_key, in_view_estimate = None, closest_estimate
     while frontier and expanded < settings.budget:
         _, cost, _, key, is_goal = heapq.heappop(frontier)
         if cost > best[key]:
@@ -407,14 +418,22 @@ def search(
             best[reached] = cost + 1
             parent[reached] = (key, step)
             done, weight = target.judge(reached)
-            if not done and not reached[2] and weight < closest_estimate:
-                closest_key, closest_estimate = reached, weight
+            if not done and not reached[2]:
+                if weight < closest_estimate:
+                    closest_key, closest_estimate = reached, weight
+                if weight < in_view_estimate and target.in_view(reached[0]):
+                    in_view_key, in_view_estimate = reached, weight
             if settings.reliability_cost:
                 doubt[reached] = extra
                 weight += extra
             heapq.heappush(frontier, (cost + 1 + weight, cost + 1, counter, reached, done))
             counter += 1
-    return SearchResult(None, expanded, _unwind(parent, closest_key) if closest_key is not None else None)
+    return SearchResult(
+        None,
+        expanded,
+        _unwind(parent, closest_key) if closest_key is not None else None,
+        _unwind(parent, in_view_key) if in_view_key is not None else None,
+    )
 
 
 def _doubt(index: RuleIndex, step: PlanStep) -> float:
