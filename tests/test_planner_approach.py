@@ -1,5 +1,6 @@
 """A search that finds no plan still tells the way to its forecast estimated nearest the goal
-(``SearchResult.closest``), and an agent with ``approach`` explores along it."""
+(``SearchResult.closest``) and to the nearest that keeps the goal scene in view (``closest_in_view``), and an
+agent with ``approach="any"`` or ``"in-view"`` explores along the one it is given."""
 
 import pytest
 from hypothesis import given, settings
@@ -102,8 +103,7 @@ def _far_goal_agent(approach, start=(0, 0, 0), at=(4, 5, 4)):
 
 def test_at_a_failed_search_the_agent_explores_along_the_way_to_the_nearest_forecast():
     agent, goal, tight = _far_goal_agent(approach="any")
-    before, state = agent.observation, agent.state()
-    found = search(agent.memory, before, GoalScene(goal), agent.actions, settings=tight, experience=state.experience)
+    found = _search_from(agent, goal, tight)
     assert found.plan is None and found.closest is not None
     events = agent.step()
     (chosen,) = [e for e in events if isinstance(e, ActionChosen)]
@@ -155,6 +155,18 @@ def test_the_way_in_view_keeps_the_scene_in_view_and_is_no_nearer_than_the_neare
     assert goal.estimate(found.closest.steps[-1].expected, start) <= goal.estimate(end, start) < goal.estimate(start)
 
 
+def _search_from(agent, goal, tight):
+    """The agent's own search from where it stands, as its next step will make it."""
+    return search(
+        agent.memory,
+        agent.observation,
+        GoalScene(goal),
+        agent.actions,
+        settings=tight,
+        experience=agent.state().experience,
+    )
+
+
 def _first_action(agent):
     (chosen,) = [e for e in agent.step() if isinstance(e, ActionChosen)]
     return chosen
@@ -163,14 +175,7 @@ def _first_action(agent):
 def test_with_the_goal_scene_out_of_view_the_agent_approaching_in_view_draws_as_without_approach():
     """The nearest forecast turns the red wall out of view; ``in-view`` draws instead, as ``off`` does."""
     agent, goal, tight = _far_goal_agent(approach="in-view")
-    found = search(
-        agent.memory,
-        agent.observation,
-        GoalScene(goal),
-        agent.actions,
-        settings=tight,
-        experience=agent.state().experience,
-    )
+    found = _search_from(agent, goal, tight)
     assert found.closest is not None and found.closest_in_view is None
     plain, _, _ = _far_goal_agent(approach="off")
     toward, _, _ = _far_goal_agent(approach="any")
@@ -184,14 +189,7 @@ def test_with_the_goal_scene_out_of_view_the_agent_approaching_in_view_draws_as_
 def test_with_the_goal_scene_in_view_the_agent_approaching_in_view_steps_along_the_way_in_view():
     """Four cells from the red wall, the scene one cell from it: the way in view drives at the wall."""
     agent, goal, tight = _far_goal_agent(approach="in-view", start=(0, 5, 0), at=(0, 1, 0))
-    found = search(
-        agent.memory,
-        agent.observation,
-        GoalScene(goal),
-        agent.actions,
-        settings=tight,
-        experience=agent.state().experience,
-    )
+    found = _search_from(agent, goal, tight)
     assert found.plan is None and found.closest_in_view is not None
     chosen = _first_action(agent)
     assert (chosen.source, chosen.action) == ("explore", found.closest_in_view.steps[0].action)
