@@ -10,11 +10,12 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from sbl_engine.cli.arguments import EXPLORE_BY as CLI_EXPLORE_BY
-from sbl_engine.learner import ActionChosen, Agent, action_effects, by_effect, effect_groups
+from sbl_engine.learner import ActionChosen, Agent, Significance, action_effects, by_effect, effect_groups, futile
 from sbl_engine.learner.agent import EXPLORE_BY
 from sbl_engine.learner.effects import cosine
+from sbl_engine.learner.surprise import change
 from sbl_engine.symbolic_world import SymbolicWorld
-from sbl_rules import ModelError, Observation
+from sbl_rules import DEFAULT_PRIORITY, ModelError, Observation
 
 
 def seen(size, x):
@@ -139,6 +140,67 @@ def test_a_uniform_draw_over_the_result_draws_each_group_equally_often(rows):
     assert math.gcd(*drawn.values()) == 1
 
 
+def test_futile_are_the_actions_tried_in_vain_from_this_view_back_to_the_last_change():
+    pressed = seen(9000, 160)
+    experience = [
+        (FAR, "forward", NEAR),
+        (NEAR, "forward", pressed),
+        (pressed, "forward", pressed),
+        (pressed, "back", pressed),
+    ]
+    assert futile(experience, pressed, DEFAULT_PRIORITY) == {"forward", "back"}
+    assert futile(experience[:2], pressed, DEFAULT_PRIORITY) == frozenset()
+    assert futile(experience, NEAR, DEFAULT_PRIORITY) == frozenset()
+    assert futile([], pressed, DEFAULT_PRIORITY) == frozenset()
+
+
+def test_a_difference_too_small_to_notice_is_no_change():
+    jittered = seen(6016, 161)
+    experience = [(NEAR, "forward", jittered)]
+    assert futile(experience, jittered, DEFAULT_PRIORITY) == frozenset()
+    noticing = Significance(size=0.01, position=1.0)
+    assert futile(experience, jittered, DEFAULT_PRIORITY, noticing) == {"forward"}
+
+
+observations = st.builds(seen, st.integers(1000, 9000), st.integers(0, 320))
+instances_ = st.lists(st.tuples(observations, st.sampled_from(ACTIONS), observations), max_size=8)
+
+
+@given(instances_, observations)
+def test_every_futile_action_changed_nothing_on_its_latest_try(experience, now):
+    vain = futile(experience, now, DEFAULT_PRIORITY)
+    assert vain <= {action for _, action, _ in experience}
+    if vain:
+        assert experience[-1][2] == now
+    tail = []
+    for before, action, after in reversed(experience):
+        if change(before, after, DEFAULT_PRIORITY) is not None:
+            break
+        tail.append(action)
+    assert vain == (frozenset(tail) if experience and experience[-1][2] == now else frozenset())
+
+
+def vain_retries(explore_by):
+    """How often an exploratory action, while a goal stands, was the one just tried in vain from the same view."""
+    _, agent = set_a(6, explore_by=explore_by, patience=1, detour=1000)
+    agent.run(200)
+    agent.set_goal(Observation({"BlueWall": (9999, 1, 1)}))
+    sources = [e.source for _ in range(200) for e in agent.step() if isinstance(e, ActionChosen)]
+    experience = list(agent.state().experience)
+    assert len(experience) == len(sources) == 200
+    retries = 0
+    for index, (before, action, after) in enumerate(experience[:-1]):
+        retried = sources[index + 1] == "explore" and experience[index + 1][1] == action
+        if retried and change(before, after, DEFAULT_PRIORITY) is None:
+            retries += 1
+    return retries
+
+
+def test_while_a_goal_stands_an_action_tried_in_vain_is_not_drawn_again_from_the_same_view():
+    assert vain_retries("action") > 5
+    assert vain_retries("effect") == 0
+
+
 def set_a(seed, **settings):
     world = SymbolicWorld(headings=8, action_set="6", pose=(2, 3, 0))
     return world, Agent(world, seed=seed, **settings)
@@ -168,24 +230,36 @@ def test_without_a_goal_the_switch_changes_nothing():
     assert by_action.to_model() == by_effect_agent.to_model()
 
 
-def drive_share(explore_by):
-    """The share of drives among the exploratory actions while a goal stands (each draw is repeated 2 or 3 times)."""
-    world, agent = set_a(6, explore_by=explore_by, patience=1, detour=1000)
+def drives(explore_by, seed):
+    """Of the exploratory actions while a goal stands, the shares of drives that moved the robot and of drives
+    tried in vain (each draw is repeated 2 or 3 times, unless it was in vain)."""
+    world, agent = set_a(seed, explore_by=explore_by, patience=1, detour=1000)
     agent.run(200)
     agent.set_goal(Observation({"BlueWall": (9999, 1, 1)}))
-    drives = {world.label("forward"), world.label("backward")}
-    events = [e for _ in range(600) for e in agent.step() if isinstance(e, ActionChosen)]
-    explored = [e.action for e in events if e.source == "explore"]
-    assert len(explored) > 500
-    return sum(a in drives for a in explored) / len(explored)
+    labels = {world.label("forward"), world.label("backward")}
+    moved = vain = explored = 0
+    for _ in range(600):
+        if not any(isinstance(e, ActionChosen) and e.source == "explore" for e in agent.step()):
+            continue
+        explored += 1
+        before, action, after = agent.state().experience[-1]
+        if action in labels:
+            if change(before, after, DEFAULT_PRIORITY) is None:
+                vain += 1
+            else:
+                moved += 1
+    assert explored > 500
+    return moved / explored, vain / explored
 
 
-def test_while_a_goal_stands_the_drives_get_half_of_the_draws():
-    # By action, two actions in six; by effect, two groups in four (in five when one side's turns part).
-    by_action, by_effect_share = drive_share("action"), drive_share("effect")
-    assert 0.25 < by_action < 0.42
-    assert 0.37 < by_effect_share < 0.6
-    assert by_effect_share > by_action + 0.04
+@pytest.mark.parametrize("seed", [6, 7])
+def test_while_a_goal_stands_more_drives_move_the_robot_and_fewer_press_in_vain(seed):
+    # By action, two actions in six are drives, and a drive into a wall is repeated; by effect, the drives are
+    # two groups in four, and a drive that changed nothing is not tried again from the same view.
+    moved_by_action, vain_by_action = drives("action", seed)
+    moved_by_effect, vain_by_effect = drives("effect", seed)
+    assert moved_by_effect > moved_by_action + 0.04
+    assert vain_by_effect < vain_by_action - 0.02
 
 
 def test_the_same_seed_explores_by_effect_the_same_way():

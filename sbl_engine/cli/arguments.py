@@ -42,7 +42,8 @@ def add_explore_by(parser: argparse.ArgumentParser, resumed: str = "") -> None:
         choices=EXPLORE_BY,
         default=EXPLORE_BY[0],
         help="what exploration draws equally often while a goal stands: every group of actions with alike "
-        "learned effects (default) or every action, as the paper's robot" + resumed,
+        "learned effects, leaving out any action just tried in vain from the same view (default), or every "
+        "action, as the paper's robot" + resumed,
     )
 
 

@@ -22,7 +22,7 @@ from .acting import ActionContext, Operator, console_operator
 from .agent import Agent, Subscriber
 from .branching import Branching
 from .cycle import CycleOutcome, Learner
-from .effects import action_effects, by_effect, effect_groups
+from .effects import action_effects, by_effect, effect_groups, futile
 from .events import (
     ActionChosen,
     Event,
@@ -83,4 +83,5 @@ __all__ = [
     "by_effect",
     "console_operator",
     "effect_groups",
+    "futile",
 ]

@@ -51,7 +51,7 @@ from ..planning.planner import DEFAULT_SETTINGS, Plan, PlannerSettings, PlanStep
 from .acting import EXPLORATION, ActionContext, Operator, Pending, consult, explore
 from .branching import Branching
 from .cycle import Learner
-from .effects import by_effect
+from .effects import by_effect, futile
 from .events import (
     ActionChosen,
     Event,
@@ -119,9 +119,10 @@ class Agent:
         explore_by: what exploration draws equally often while a goal stands: ``"action"``
             (default), every action, as the paper's robot does; or ``"effect"``, every group of
             actions whose remembered effects are alike, learned from the last
-            :data:`~.evidence.CAPACITY` instances (:mod:`.effects`; with ``reasons="first"`` the
-            learner remembers none, and draws are by action). Without a goal, draws are by action
-            either way. Not saved: give it again to :meth:`resume`.
+            :data:`~.evidence.CAPACITY` instances, leaving out the actions just tried in vain from the
+            view the robot has now (:mod:`.effects`; with ``reasons="first"`` the learner remembers
+            none, and draws are by action). Without a goal, draws are by action either way. Not saved:
+            give it again to :meth:`resume`.
         operator: confirms or overrides each action (section VII.E).
         goal: a goal scene (:class:`~sbl_rules.Observation`), a condition clause, or a goal.
         verify: prove every split, refinement and abstraction (raises on a violated identity).
@@ -291,7 +292,7 @@ class Agent:
         pose it had; ``settings`` are the keyword arguments of the constructor
         that are not saved (exploration, explore_by, operator, verify, matcher, planner,
         semantic_duplicates, patience, detour, detour_ends_in_view, significance, reasons, branching,
-        priority_learning, feature_abstraction, success_rates, forgetting).
+        priority_learning, feature_abstraction, success_rates, forgetting, reach_by_plan, approach).
 
         Raises:
             ModelError: no state is given and the model carries none.
@@ -517,10 +518,13 @@ class Agent:
         return action, source, recommended, plan_step
 
     def _drawn(self) -> tuple[str, ...]:
-        """The actions exploration draws from uniformly: by effect while a goal stands, if so set."""
+        """The actions exploration draws from uniformly: while a goal stands, if so set, by effect and
+        without those just tried in vain from this view (:func:`~.effects.futile`), unless all were."""
         experience = self._learner.experience
         if self._explore_by == "effect" and self._goal is not None and experience is not None:
-            return by_effect(self._actions, experience)
+            drawn = by_effect(self._actions, experience)
+            vain = futile(experience, self._observation, self._learner.priority, self._learner.significance)
+            return tuple(action for action in drawn if action not in vain) or drawn
         return self._actions
 
     def _scene_in_view(self, observation: Observation) -> bool:

@@ -28,16 +28,25 @@ action does is learned from the learner's remembered instances
 
 With no instance yet of some action, nothing is known of it, and the actions
 come back as they are: exploration is the paper's until every action was tried.
+
+Nor, while a goal stands, does the agent draw an action it has just tried in
+vain from the view it has now (:func:`futile`): a drive into the wall the robot
+is pressed against changes nothing, and a second or third press changes nothing
+either. The paper repeats an exploratory action to test at once the rule it
+just learned; where nothing changed, no rule was learned to be tested.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Reversible, Sequence
 
 from sbl_rules import Observation
+from sbl_rules.ops import Op
 
-__all__ = ["ALIKE", "Effect", "action_effects", "by_effect", "cosine", "effect_groups"]
+from .surprise import EXACT, Significance, change
+
+__all__ = ["ALIKE", "Effect", "action_effects", "by_effect", "cosine", "effect_groups", "futile"]
 
 ALIKE = 0.5
 """The cosine above which two actions' effects are alike: the middle of "unrelated" (0) and "the same" (1)."""
@@ -138,3 +147,29 @@ def by_effect(
     size = {action: len(members) for members in effect_groups(actions, effects, alike) for action in members}
     common = math.lcm(*size.values())
     return tuple(action for action in actions for _ in range(common // size[action]))
+
+
+def futile(
+    experience: Reversible[tuple[Observation, str, Observation]],
+    observation: Observation | None,
+    priority: Sequence[Op],
+    significance: Significance = EXACT,
+) -> frozenset[str]:
+    """The actions just tried in vain from ``observation``: each changed nothing the learner notices.
+
+    The newest remembered instance (before, action, after) must end in ``observation``. Walking back from
+    it, every instance whose before and after do not differ (:func:`~.surprise.change` finds nothing, under
+    ``significance``) was one more action tried from this same view; the first instance that changed
+    something ends the walk. Empty when the newest instance changed something or does not end in
+    ``observation`` (the robot was moved since, or a run was resumed elsewhere).
+    """
+    found: set[str] = set()
+    newest = True
+    for before, action, after in reversed(experience):
+        if newest and after != observation:
+            break
+        newest = False
+        if change(before, after, priority, significance) is not None:
+            break
+        found.add(action)
+    return frozenset(found)

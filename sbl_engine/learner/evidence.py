@@ -56,6 +56,9 @@ class Experience:
     def __iter__(self) -> Iterator[Instance]:
         return iter(self._instances)
 
+    def __reversed__(self) -> Iterator[Instance]:
+        return reversed(self._instances)
+
     def record(self, before: Observation, action: str, after: Observation) -> None:
         """Remember one instance (the oldest is forgotten when full)."""
         self._instances.append((before, action, after))
