@@ -43,10 +43,13 @@ class ReportError(Exception):
 
 @dataclass(frozen=True, slots=True)
 class Side:
-    """The runs of one side, by seed, and the target arguments each of its reports recorded."""
+    """The runs of one side, by seed, and what each of its reports recorded: the target's arguments, the
+    code's ``code_version`` (``None`` in reports older than session 29) and the screen (``None`` unscreened)."""
 
     runs: dict[int, dict[str, Any]]
     targets: tuple[dict[str, Any], ...]
+    codes: tuple[str | None, ...] = ()
+    screens: tuple[dict[str, Any] | None, ...] = ()
 
 
 def load(paths: Sequence[Path]) -> Side:
@@ -56,7 +59,7 @@ def load(paths: Sequence[Path]) -> Side:
         ReportError: a file is unreadable, not JSON, not a report, or holds a seed another file holds.
     """
     found: dict[int, dict[str, Any]] = {}
-    targets = []
+    targets, codes, screens = [], [], []
     for path in paths:
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
@@ -73,7 +76,9 @@ def load(paths: Sequence[Path]) -> Side:
                 raise ReportError(f"{path}: seed {run['seed']} is in another report of the same side")
             found[run["seed"]] = run
         targets.append(data.get("target", {}))
-    return Side(found, tuple(targets))
+        codes.append(data.get("code_version"))
+        screens.append(data.get("screen"))
+    return Side(found, tuple(targets), tuple(codes), tuple(screens))
 
 
 def _is_run(run: dict[str, Any]) -> bool:

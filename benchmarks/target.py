@@ -18,7 +18,8 @@ Usage::
         [--explore-by effect|action] [--support SHARE] [--reasons evidence|separating|first] [--budget N]
         [--branching] [--detour-ends-in-view] [--size-steps fixed|learned] [--at-least INCHES]
 
-``--json`` prints one JSON object (the arguments, every run and the summary) instead of the
+``--json`` prints one JSON object (the arguments, the code's
+:func:`~sbl_engine.experiments.journal.code_version`, every run and the summary) instead of the
 table; ``--save FILE`` also writes it (atomically). Progress goes to standard error. The table
 depends only on the arguments; the JSON's ``seconds`` are wall-clock time.
 
@@ -53,6 +54,7 @@ from typing import Any  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from sbl_engine.cli.arguments import APPROACH, EXPLORE_BY, REASONS, positive, share  # noqa: E402
+from sbl_engine.experiments.journal import code_version  # noqa: E402
 from sbl_engine.experiments.presets import preset  # noqa: E402
 from sbl_engine.experiments.run import ROBOT_PLANNER, environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
@@ -340,7 +342,7 @@ def report(target: Target, seeds: Iterable[int], workers: int, at_least: float |
         with process_executor(workers) as pool:
             kept, done = screened_runs(pool)
     summary = summarise(done)
-    data: dict[str, Any] = {"target": asdict(target), "runs": done, "summary": summary}
+    data: dict[str, Any] = {"target": asdict(target), "code_version": code_version(), "runs": done, "summary": summary}
     if at_least is not None:
         summary["met"] = None
         data["screen"] = {"at_least": at_least, "seeds": len(chosen), "kept": len(kept)}
