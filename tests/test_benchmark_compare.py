@@ -8,23 +8,9 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from reports import run
+
 from benchmarks.compare import ReportError, Side, compare, load, main, markdown
-
-
-def run(seed, at=70, surprises=40, actions=None):
-    """A run as ``benchmarks/target.py`` records it (``at=None``: not reached)."""
-    reached = at is not None
-    return {
-        "seed": seed,
-        "goal_reached": reached,
-        "reached_by_plan": reached,
-        "goal_at": at,
-        "actions": at if actions is None and reached else (actions or 400),
-        "predictions": 10 * surprises,
-        "surprises": surprises,
-        "rules": 50,
-        "seconds": 1.0 + seed,
-    }
 
 
 def write(path, runs, **target):

@@ -10,28 +10,14 @@ from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from reports import run
+
 from benchmarks.compare import ReportError, Side
 from benchmarks.rate import binomial_cdf, main, pooled, rate, short_of, upper_bound, windows
 from benchmarks.target import Target, report
 from sbl_engine.experiments.journal import code_version
 
 TARGET = {"preset": "A", "goal_after": 60}
-
-
-def run(seed, at=70):
-    """A run as ``benchmarks/target.py`` records it (``at=None``: not reached)."""
-    reached = at is not None
-    return {
-        "seed": seed,
-        "goal_reached": reached,
-        "reached_by_plan": reached,
-        "goal_at": at,
-        "actions": at if reached else 400,
-        "predictions": 400,
-        "surprises": 40,
-        "rules": 50,
-        "seconds": 1.0,
-    }
 
 
 def write(path, runs, code="0.1.0+abc", target=TARGET, **extra):
