@@ -37,7 +37,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.compare import ReportError, Side, load
-from benchmarks.target import ROW, WANTED, by_plan
+from benchmarks.target import ROW, WANTED, by_plan, windows
 
 CONFIDENCE = 0.95
 """The default confidence of the upper bound."""
@@ -88,16 +88,6 @@ def short_of(rate: float, width: int = ROW, wanted: int = WANTED) -> float:
     return 1.0 - binomial_cdf(width - wanted, width, rate)
 
 
-def windows(side: Side, width: int = ROW) -> list[tuple[int, int]]:
-    """Every run of ``width`` consecutive seeds the runs hold: its first seed and its count by plan."""
-    reached = {seed: by_plan(run) for seed, run in side.runs.items()}
-    return [
-        (first, sum(reached[seed] for seed in range(first, first + width)))
-        for first in sorted(reached)
-        if all(seed in reached for seed in range(first, first + width))
-    ]
-
-
 def pooled(paths: Sequence[Path], code: str | None = None) -> Side:
     """The runs of the reports at ``paths``, which must be of one target and one code, and unscreened.
 
@@ -132,8 +122,8 @@ def rate(side: Side, confidence: float = CONFIDENCE) -> dict[str, Any]:
         raise ReportError("the reports hold no run")
     estimate = len(failures) / len(seeds)
     bound = upper_bound(len(failures), len(seeds), confidence)
-    found = windows(side)
-    worst = min(found, key=lambda window: (window[1], window[0])) if found else None
+    found = windows(list(side.runs.values()))
+    worst = min(found, key=lambda window: (window[1], window[0]), default=None)
     return {
         "code_version": side.codes[0] if side.codes else None,
         "seeds": len(seeds),

@@ -211,18 +211,20 @@ def rows(results: Sequence[dict[str, Any]]) -> list[list[dict[str, Any]]]:
     return [grouped[key] for key in sorted(grouped)]
 
 
-def worst_window(results: Sequence[dict[str, Any]], width: int = ROW) -> tuple[int, int] | None:
-    """The first seed and the count by plan of the ``width`` consecutive seeds with the fewest by plan,
-    or ``None`` when the seeds hold no ``width`` consecutive ones."""
+def windows(results: Sequence[dict[str, Any]], width: int = ROW) -> list[tuple[int, int]]:
+    """Every run of ``width`` consecutive seeds that ``results`` hold: its first seed and its count by plan."""
     reached = {run["seed"]: by_plan(run) for run in results}
-    worst: tuple[int, int] | None = None
-    for first in sorted(reached):
-        window = range(first, first + width)
-        if all(seed in reached for seed in window):
-            count = sum(reached[seed] for seed in window)
-            if worst is None or count < worst[1]:
-                worst = (first, count)
-    return worst
+    return [
+        (first, sum(reached[seed] for seed in range(first, first + width)))
+        for first in sorted(reached)
+        if all(seed in reached for seed in range(first, first + width))
+    ]
+
+
+def worst_window(results: Sequence[dict[str, Any]], width: int = ROW) -> tuple[int, int] | None:
+    """The first seed and the count by plan of the ``width`` consecutive seeds with the fewest by plan
+    (the first such, when several tie), or ``None`` when the seeds hold no ``width`` consecutive ones."""
+    return min(windows(results, width), key=lambda window: (window[1], window[0]), default=None)
 
 
 def summarise(results: Sequence[dict[str, Any]]) -> dict[str, Any]:

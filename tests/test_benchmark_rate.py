@@ -13,8 +13,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from reports import run
 
 from benchmarks.compare import ReportError, Side
-from benchmarks.rate import binomial_cdf, main, pooled, rate, short_of, upper_bound, windows
-from benchmarks.target import Target, report
+from benchmarks.rate import binomial_cdf, main, pooled, rate, short_of, upper_bound
+from benchmarks.target import Target, report, windows
 from sbl_engine.experiments.journal import code_version
 
 TARGET = {"preset": "A", "goal_after": 60}
@@ -75,7 +75,7 @@ def test_a_higher_rate_falls_short_more_often(low, high):
 def test_every_ten_consecutive_seeds_held_is_a_window_and_a_gap_breaks_them():
     """Failures at 3 and 8 put both in the windows from 0 to 3; seeds 20-24 after a gap make none."""
     runs = {seed: run(seed, None if seed in (3, 8) else 70) for seed in (*range(20), *range(21, 25))}
-    found = windows(Side(runs, ({},)))
+    found = windows(list(runs.values()))
     assert [first for first, _ in found] == list(range(11))
     assert [first for first, count in found if count < 9] == [0, 1, 2, 3]
     figures = rate(Side(runs, ({},)))
