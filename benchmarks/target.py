@@ -88,6 +88,7 @@ class Target:
     detour_ends_in_view: bool = False
     size_steps: str = ROBOT_PLANNER.size_steps
     approach: str = APPROACH[0]
+    step_check: str = "forecast"
 
 
 DEFAULT = Target()
@@ -133,6 +134,7 @@ def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
         branching=Branching() if target.branching else None,
         detour_ends_in_view=target.detour_ends_in_view,
         approach=target.approach,
+        step_check=target.step_check,
     )
     if target.goal_after == 0:
         start = environment_for(target.world, preset(target.preset), seed).pose
@@ -267,6 +269,7 @@ def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[s
         + (" --detour-ends-in-view" if target.detour_ends_in_view else "")
         + (f" --size-steps {target.size_steps}" if target.size_steps != DEFAULT.size_steps else "")
         + (f" --approach {target.approach}" if target.approach != DEFAULT.approach else "")
+        + (f" --step-check {target.step_check}" if target.step_check != DEFAULT.step_check else "")
         + "`: the action a plan reached the "
         "goal at (in brackets, chance sightings before it; — not reached).",
         "",
@@ -416,6 +419,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         "forecast it estimated nearest the goal keeping the goal scene in view (in-view, the default) or any "
         "(any, the same as --approach alone), or every exploratory action drawn (off)",
     )
+    parser.add_argument(
+        "--step-check",
+        choices=("forecast", "rules"),
+        default=DEFAULT.step_check,
+        help="Agent(step_check=...): a plan step came out as expected when its outcome matches its forecast "
+        "(forecast, the default), or also when it relied on prediction rules only and none was surprised (rules)",
+    )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
     parser.add_argument(
@@ -443,6 +453,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args.detour_ends_in_view,
         args.size_steps,
         args.approach,
+        args.step_check,
     )
     try:
         data = report(target, args.seeds, args.workers, args.at_least)

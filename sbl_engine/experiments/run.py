@@ -308,6 +308,7 @@ def run_learning(
     reasons: str = "evidence",
     detour_ends_in_view: bool = False,
     approach: str = "in-view",
+    step_check: str = "forecast",
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -413,6 +414,8 @@ def run_learning(
         settings["detour_ends_in_view"] = True
     if approach != "off":
         settings["approach"] = approach
+    if step_check != "forecast":
+        settings["step_check"] = step_check
     settings.update(reliability_settings(success_rates, forgetting, planner if planner is not None else ROBOT_PLANNER))
     if scene is not None:
         settings["matcher"] = partial(_sees, robot)

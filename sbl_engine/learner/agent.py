@@ -79,6 +79,7 @@ __all__ = [
     "PRIORITY_LEARNING",
     "REASONS",
     "SEPARATION",
+    "STEP_CHECKS",
     "Agent",
     "Subscriber",
 ]
@@ -94,6 +95,9 @@ PRIORITY_LEARNING = ("operator", "action")
 
 EXPLORE_BY = ("action", "effect")
 """What exploration draws equally often while a goal stands: every action, or every group of alike effects."""
+
+STEP_CHECKS = ("forecast", "rules")
+"""How a plan step is judged to have come out as expected: by its forecast, or by the rules it relied on."""
 
 APPROACH = ("off", "any", "in-view")
 """After a search that finds no plan, whether exploration steps towards the search's nearest forecast: never
@@ -178,6 +182,14 @@ class Agent:
             detour, exploration draws as set. ``"off"`` (default): every exploratory action is drawn, as
             the paper's robot does (the simulated robot's runs, :func:`~sbl_engine.experiments.run_learning`,
             take ``"in-view"``). Not saved: give it again to :meth:`resume`.
+        step_check: how a plan step is judged to have come out as expected: ``"forecast"`` (default), when the
+            outcome matches the step's expected observation by the scene matcher; ``"rules"``, also when it
+            does not but the step relied on prediction rules only and none of them was surprised (the paper's
+            plan is a sequence of rules, each one's predictions meeting the next one's conditions; the
+            forecast's magnitudes and the features no rule predicts are the planner's extrapolation). A step
+            that relied on an abstract rule is judged by its forecast either way: nothing validates it.
+            Measured in session 30 and not made the robot's default (``docs/algorithm.md``, *Replanning*).
+            Not saved: give it again to :meth:`resume`.
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -213,6 +225,7 @@ class Agent:
         forgetting: Forgetting | None = None,
         reach_by_plan: bool = False,
         approach: str = "off",
+        step_check: str = "forecast",
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
@@ -220,6 +233,8 @@ class Agent:
             raise ModelError(f"unknown explore_by {explore_by!r}: expected one of {list(EXPLORE_BY)}")
         if approach not in APPROACH:
             raise ModelError(f"unknown approach {approach!r}: expected one of {list(APPROACH)}")
+        if step_check not in STEP_CHECKS:
+            raise ModelError(f"unknown step check {step_check!r}: expected one of {list(STEP_CHECKS)}")
         if reasons not in REASONS:
             raise ModelError(f"unknown reasons {reasons!r}: expected one of {list(REASONS)}")
         if priority_learning is not None and priority_learning not in PRIORITY_LEARNING:
@@ -258,6 +273,7 @@ class Agent:
         self._detour_began_in_view = False
         self._reach_by_plan = reach_by_plan
         self._approach = approach
+        self._step_check = step_check
         self._toward: PlanStep | None = None
         self._setbacks = 0
         self._exploring = 0
@@ -292,7 +308,7 @@ class Agent:
         pose it had; ``settings`` are the keyword arguments of the constructor
         that are not saved (exploration, explore_by, operator, verify, matcher, planner,
         semantic_duplicates, patience, detour, detour_ends_in_view, significance, reasons, branching,
-        priority_learning, feature_abstraction, success_rates, forgetting, reach_by_plan, approach).
+        priority_learning, feature_abstraction, success_rates, forgetting, reach_by_plan, approach, step_check).
 
         Raises:
             ModelError: no state is given and the model carries none.
@@ -582,6 +598,8 @@ class Agent:
             self._plan.pop(0)
         reason = None
         expected = self._matcher(after, settled(done.expected, done.uncertain, after))
+        if not expected and not surprised and self._step_check == "rules":
+            expected = not self._hoped(done)
         if not expected and surprised:
             reason = "surprise"
         elif not expected:
@@ -597,6 +615,10 @@ class Agent:
             self._plan = []
             self._publish(events, PlanAbandoned(step, reason))
             self._setback()
+
+    def _hoped(self, done: PlanStep) -> bool:
+        """Whether the step relied on an abstract rule (or on one no longer in memory)."""
+        return any((rule := self._memory.get(rule_id)) is None or rule.abstract for rule_id in done.rules)
 
     def _known(self, plan_step: PlanStep) -> bool:
         """Whether every rule ``plan_step`` relies on is still in memory (a forgotten one drops the plan as
