@@ -53,7 +53,7 @@ from typing import Any  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sbl_engine.cli.arguments import APPROACH, EXPLORE_BY, REASONS, positive, share  # noqa: E402
+from sbl_engine.cli.arguments import APPROACH, EXPLORE_BY, REASONS, STEP_CHECK, positive, share  # noqa: E402
 from sbl_engine.experiments.journal import code_version  # noqa: E402
 from sbl_engine.experiments.presets import preset  # noqa: E402
 from sbl_engine.experiments.run import ROBOT_PLANNER, environment_for, run_learning  # noqa: E402
@@ -88,7 +88,7 @@ class Target:
     detour_ends_in_view: bool = False
     size_steps: str = ROBOT_PLANNER.size_steps
     approach: str = APPROACH[0]
-    step_check: str = "forecast"
+    step_check: str = STEP_CHECK[0]
 
 
 DEFAULT = Target()
@@ -421,10 +421,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     parser.add_argument(
         "--step-check",
-        choices=("forecast", "rules"),
+        choices=STEP_CHECK,
         default=DEFAULT.step_check,
-        help="Agent(step_check=...): a plan step came out as expected when its outcome matches its forecast "
-        "(forecast, the default), or also when it relied on prediction rules only and none was surprised (rules)",
+        help="sbl learn's --step-check: a plan step came out as expected when none of the prediction rules it "
+        "relied on was surprised (rules, the default), or only when its outcome matches its forecast (forecast)",
     )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")

@@ -72,10 +72,10 @@ def test_a_seed_runs_as_sbl_learn_json_runs_it(seed, capsys):
 
 def test_detour_ends_in_view_reaches_the_run():
     """In 80 actions seed 16 is surprised 44 times when a detour ends at a plan found with the goal's features
-    in view, and 40 times when its detours are taken whole."""
+    in view, and 49 times when its detours are taken whole."""
     whole = run_seed((Target(max_actions=80), 16))
     ended = run_seed((Target(max_actions=80, detour_ends_in_view=True), 16))
-    assert (whole["surprises"], ended["surprises"]) == (40, 44)
+    assert (whole["surprises"], ended["surprises"]) == (49, 44)
 
 
 def test_approach_reaches_the_run_as_sbl_learn_runs_it(capsys):
@@ -94,17 +94,32 @@ def test_approach_reaches_the_run_as_sbl_learn_runs_it(capsys):
 
 
 def test_the_approach_in_view_is_the_default_and_reaches_the_run_as_sbl_learn_runs_it(capsys):
-    """In 90 actions seed 1038 reaches the goal at 81 stepping towards the nearest forecast that keeps the goal
+    """In 90 actions seed 1038 reaches the goal at 77 stepping towards the nearest forecast that keeps the goal
     scene in view after a search that found no plan (the default, ``--approach in-view``), and not at all with
-    every exploratory action drawn (``--approach off``; it reaches the goal at 145 in 400)."""
+    every exploratory action drawn (``--approach off``; it reaches the goal at 141 in 400)."""
     in_view = run_seed((Target(max_actions=90), 1038))
     drawn = run_seed((Target(max_actions=90, approach="off"), 1038))
-    assert Target().approach == "in-view" and (in_view["goal_at"], drawn["goal_at"]) == (81, None)
+    assert Target().approach == "in-view" and (in_view["goal_at"], drawn["goal_at"]) == (77, None)
     argv = ["learn", "--seed", "1038", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "90"]
     assert sbl([*argv, "--approach", "in-view", "--json"]) == 0
     printed = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert {k: v for k, v in printed.items() if k != "seconds"} == {
         k: v for k, v in in_view.items() if k not in ("seconds", "distance_at_goal")
+    }
+
+
+def test_steps_judged_by_their_rules_are_the_default_and_reach_the_run_as_sbl_learn_runs_it(capsys):
+    """In 80 actions seed 24 reaches the goal at 66 when a plan step whose prediction rules held goes on though
+    its forecast was off (the default, ``--step-check rules``), and not at all when such a step drops the plan
+    (``--step-check forecast``; it reaches the goal at 122 in 400)."""
+    by_rules = run_seed((Target(max_actions=80), 24))
+    by_forecast = run_seed((Target(max_actions=80, step_check="forecast"), 24))
+    assert Target().step_check == "rules" and (by_rules["goal_at"], by_forecast["goal_at"]) == (66, None)
+    argv = ["learn", "--seed", "24", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "80"]
+    assert sbl([*argv, "--step-check", "forecast", "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert {k: v for k, v in printed.items() if k != "seconds"} == {
+        k: v for k, v in by_forecast.items() if k not in ("seconds", "distance_at_goal")
     }
 
 
@@ -174,6 +189,7 @@ def test_fewer_than_ten_seeds_are_not_judged():
     assert "--max-actions 400 --detour-ends-in-view`" in markdown([run(0)], Target(detour_ends_in_view=True))
     assert "--max-actions 400 --approach any`" in markdown([run(0)], Target(approach="any"))
     assert "--max-actions 400 --approach off`" in markdown([run(0)], Target(approach="off"))
+    assert "--max-actions 400 --step-check forecast`" in markdown([run(0)], Target(step_check="forecast"))
 
 
 def test_the_table_puts_each_seed_in_its_column():

@@ -105,6 +105,7 @@ def test_interactive_enter_confirms_the_recommended_action(monkeypatch, capsys):
         (["--budget", "many"], "expected a whole number 1 or more"),
         (["--goal", "(OBJ1, %, 0)", "--goal-scene", "red-blue"], "not allowed with argument"),
         (["--approach", "yes"], "invalid choice"),
+        (["--step-check", "luck"], "invalid choice"),
     ],
 )
 def test_bad_arguments_are_usage_errors(argv, message, capsys):
@@ -160,13 +161,21 @@ def test_combinations_defaults_to_the_robots_planner():
 
 def test_section_viii_switches_and_the_detour_reach_the_run(monkeypatch, capsys):
     """``sbl learn``'s ``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget`` (tuned),
-    ``--detour-ends-in-view`` and ``--approach`` reach ``run_learning``; left out, the paper's learner, a whole
-    detour and the robot's approach in view."""
+    ``--detour-ends-in-view``, ``--approach`` and ``--step-check`` reach ``run_learning``; left out, the paper's
+    learner, a whole detour, the robot's approach in view and its steps judged by their rules."""
     import sbl_engine.experiments.run as run
     from sbl_engine.learner.branching import Branching
     from sbl_engine.learner.forgetting import Forgetting
 
-    names = ("branching", "priority_learning", "success_rates", "forgetting", "detour_ends_in_view", "approach")
+    names = (
+        "branching",
+        "priority_learning",
+        "success_rates",
+        "forgetting",
+        "detour_ends_in_view",
+        "approach",
+        "step_check",
+    )
     given = []
 
     def recording(**settings):
@@ -177,10 +186,10 @@ def test_section_viii_switches_and_the_detour_reach_the_run(monkeypatch, capsys)
     argv = ["learn", "--max-actions", "1", "--json"]
     switches = ["--branching", "--learn-priority", "--success-rates", "--forget", "--forget-min-trials", "4"]
     assert main(argv) == main([*argv, *switches, "--detour-ends-in-view", "--approach"]) == 0
-    assert main([*argv, "--approach", "off"]) == 0
+    assert main([*argv, "--approach", "off", "--step-check", "forecast"]) == 0
     capsys.readouterr()
     assert given == [
-        (None, None, False, None, False, "in-view"),
-        (Branching(), "action", True, Forgetting(min_trials=4), True, "any"),
-        (None, None, False, None, False, "off"),
+        (None, None, False, None, False, "in-view", "rules"),
+        (Branching(), "action", True, Forgetting(min_trials=4), True, "any", "rules"),
+        (None, None, False, None, False, "off", "forecast"),
     ]

@@ -119,9 +119,9 @@ def test_bad_planner_options_exit_2_without_a_traceback(model_file, bad, capsys)
 
 
 def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, capsys):
-    """``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget``, ``--detour-ends-in-view`` and
-    ``--approach`` are ``sbl learn``'s: given, they reach the run; left out, the run learns on as the paper's
-    learner, with the robot's approach in view."""
+    """``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget``, ``--detour-ends-in-view``,
+    ``--approach`` and ``--step-check`` are ``sbl learn``'s: given, they reach the run; left out, the run learns on
+    as the paper's learner, with the robot's approach in view and its steps judged by their rules."""
     import sbl_engine.experiments.run as run
     from sbl_engine.learner.branching import Branching
     from sbl_engine.learner.forgetting import Forgetting
@@ -146,6 +146,8 @@ def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, c
             "5",
             "--detour-ends-in-view",
             "--approach",
+            "--step-check",
+            "forecast",
         ]
     )
     figures = json.loads(capsys.readouterr().out.splitlines()[-1])
@@ -156,6 +158,7 @@ def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, c
         "forgetting": None,
         "detour_ends_in_view": False,
         "approach": "in-view",
+        "step_check": "rules",
     }
     assert given[1] == {
         "branching": Branching(),
@@ -164,11 +167,20 @@ def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, c
         "forgetting": Forgetting(threshold=0.2, min_trials=5),
         "detour_ends_in_view": True,
         "approach": "any",
+        "step_check": "forecast",
     }
     assert set(figures["creation_priority"]) == set(load_model(model_file).actions)
 
 
-SWITCHES = ("branching", "priority_learning", "success_rates", "forgetting", "detour_ends_in_view", "approach")
+SWITCHES = (
+    "branching",
+    "priority_learning",
+    "success_rates",
+    "forgetting",
+    "detour_ends_in_view",
+    "approach",
+    "step_check",
+)
 
 
 @pytest.mark.parametrize(("extra", "counted"), [([], False), (["--success-rates"], True)], ids=["without", "with"])

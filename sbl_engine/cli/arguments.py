@@ -12,6 +12,7 @@ __all__ = [
     "APPROACH",
     "EXPLORE_BY",
     "REASONS",
+    "STEP_CHECK",
     "UNTIL",
     "add_approach",
     "add_beyond",
@@ -19,6 +20,7 @@ __all__ = [
     "add_explore_by",
     "add_planner",
     "add_reasons",
+    "add_step_check",
     "beyond",
     "count",
     "creation_priority",
@@ -73,6 +75,22 @@ def add_approach(parser: argparse.ArgumentParser, resumed: str = "") -> None:
         "nearest the goal among those that keep the goal scene's features all in view (in-view, the default), "
         "or among all (any, the same as --approach alone), or draw every exploratory action at random, as the "
         "paper's robot (off)" + resumed,
+    )
+
+
+STEP_CHECK = ("rules", "forecast")
+"""``--step-check``' choices, the default first: ``Agent(step_check=...)``."""
+
+
+def add_step_check(parser: argparse.ArgumentParser, resumed: str = "") -> None:
+    """Add ``--step-check rules|forecast`` (``sbl learn``, ``sbl plan``); ``resumed`` ends its help."""
+    parser.add_argument(
+        "--step-check",
+        choices=STEP_CHECK,
+        default=STEP_CHECK[0],
+        help="a plan step came out as expected when none of the prediction rules it relied on was surprised, "
+        "or, for a step that hoped for an abstract rule, when its outcome matches its forecast (rules, the "
+        "default); or only when its outcome matches its forecast (forecast)" + resumed,
     )
 
 

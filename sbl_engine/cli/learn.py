@@ -72,6 +72,7 @@ from .arguments import (
     add_explore_by,
     add_planner,
     add_reasons,
+    add_step_check,
     beyond,
     count,
     creation_priority,
@@ -136,6 +137,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     add_reasons(parser, " (give it again with --resume)")
     add_detour(parser, " (give it again with --resume)")
     add_approach(parser, " (give it again with --resume)")
+    add_step_check(parser, " (give it again with --resume)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     add_beyond(parser, " (give it again with --resume)")
     parser.set_defaults(handler=learn)
@@ -179,6 +181,7 @@ def learn(args: argparse.Namespace) -> int:
             reasons=args.reasons,
             detour_ends_in_view=args.detour_ends_in_view,
             approach=args.approach,
+            step_check=args.step_check,
             **switches,
         )
         checkpointer.save(result.model(), result.actions)

@@ -15,7 +15,7 @@ follows the plan and, when a prediction fails, learns from the surprise and
 plans again, until a plan reaches the goal or after ``--max-actions``: seen
 without a plan, the goal stays (``--until plan``, the default); ``--until seen``
 stops at the first sighting, however it came about. ``--explore-by``,
-``--reasons``, ``--detour-ends-in-view`` and ``--approach`` are ``sbl learn``'s, and so are
+``--reasons``, ``--detour-ends-in-view``, ``--approach`` and ``--step-check`` are ``sbl learn``'s, and so are
 the planner's options, ``--magnitudes``, ``--combinations``, ``--support``,
 ``--budget`` and ``--size-steps`` (each defaulting to the robot's planner, as there), and section
 VIII's switches, ``--branching``, ``--learn-priority``, ``--success-rates`` and
@@ -51,6 +51,7 @@ from .arguments import (
     add_explore_by,
     add_planner,
     add_reasons,
+    add_step_check,
     beyond,
     count,
     creation_priority,
@@ -104,6 +105,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     add_reasons(parser)
     add_detour(parser)
     add_approach(parser)
+    add_step_check(parser)
     add_beyond(parser, " (as the model was learned with)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
     parser.add_argument("--out", metavar="MODEL", help="save the model learned on (.yaml, .json or .sbl)")
@@ -146,6 +148,7 @@ def plan(args: argparse.Namespace) -> int:
         reasons=args.reasons,
         detour_ends_in_view=args.detour_ends_in_view,
         approach=args.approach,
+        step_check=args.step_check,
         planner=robot_planner(args),
         **switches,
     )

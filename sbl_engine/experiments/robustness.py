@@ -238,6 +238,7 @@ def _agent(robot: Robot, chosen: Preset, seed: int, settings: Mapping[str, Any])
         exploration="random" if chosen.selection == "random" else "biased",
         explore_by="effect",
         approach="in-view",
+        step_check="rules",
         operator=scripted_operator(seed) if chosen.selection == "human" else None,
         significance=robot_significance(robot),
         matcher=matcher,

@@ -308,7 +308,7 @@ def run_learning(
     reasons: str = "evidence",
     detour_ends_in_view: bool = False,
     approach: str = "in-view",
-    step_check: str = "forecast",
+    step_check: str = "rules",
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -374,6 +374,11 @@ def run_learning(
             forecast (measured in session 26 and not kept); ``"off"``, drawn, as the paper's robot
             (``docs/algorithm.md``, *No plan, the first step towards the nearest forecast in view*). A continued
             run must be given the same.
+        step_check: how a plan step is judged to have come out as expected (``Agent(step_check=...)``):
+            ``"rules"`` (default, the robot's since session 31), when none of the prediction rules it relied on
+            was surprised, or, for a step that hoped for an abstract rule, when its outcome matches its
+            forecast; ``"forecast"``, only when its outcome matches its forecast (``docs/algorithm.md``, *A step
+            judged by its rules*). A continued run must be given the same.
 
     Raises:
         ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.

@@ -188,8 +188,9 @@ class Agent:
             plan is a sequence of rules, each one's predictions meeting the next one's conditions; the
             forecast's magnitudes and the features no rule predicts are the planner's extrapolation). A step
             that relied on an abstract rule is judged by its forecast either way: nothing validates it.
-            Measured in session 30 and not made the robot's default (``docs/algorithm.md``, *Replanning*).
-            Not saved: give it again to :meth:`resume`.
+            The simulated robot's runs (:func:`~sbl_engine.experiments.run_learning`) take ``"rules"`` since
+            session 31 (``docs/algorithm.md``, *A step judged by its rules*). Not saved: give it again to
+            :meth:`resume`.
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
