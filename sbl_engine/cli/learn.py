@@ -24,12 +24,7 @@ splitting and refinement choose their reason: the one the remembered instances
 support best (``evidence``, the default), the same but leaving unexplained a
 surprise it does not separate (``separating``; measured in session 20 and not made
 the default, ``docs/algorithm.md``), or the paper's first in priority order
-(``first``); a resumed run needs the same again. ``--step-check`` says when a
-plan step came out as expected: when none of the prediction rules it relied on
-was surprised, though its forecast was off (``rules``, the default since session
-31; a step that hoped for an abstract rule is judged by its forecast), or only
-when its outcome matches its forecast (``forecast``, the robot before it); a
-resumed run needs the same again.
+(``first``); a resumed run needs the same again.
 Live progress is printed one line an event (rules created, split and
 refined, surprises, plans, the goal), in the spirit of the paper's Fig. 4,
 then a summary; ``--json`` prints instead, as the last line, one JSON
