@@ -16,7 +16,10 @@ headings face a corner). What its camera sees is computed symbolically:
   camera "loses sight of the ground plane when it is approximately 6 inches
   from the wall";
 * a range reading ``Range``: 10 per cell of distance to the wall ahead, up to
-  ``range_cells`` cells; beyond, the sensor's maximum.
+  ``range_cells`` cells; beyond, the sensor's maximum;
+* with ``pose_sensors``, the robot's pose as three more sensors, ``PoseX``,
+  ``PoseY`` and ``Heading``: nothing is hidden then, and every outcome is a
+  function of what the robot perceives.
 
 Forward and backward move one cell along the heading (diagonally when facing
 a corner) and do nothing at a wall; turns change the heading. The action labels
@@ -49,6 +52,7 @@ __all__ = [
     "FLOOR_SIZE",
     "FULL",
     "OPPOSITE",
+    "POSE_SENSORS",
     "RANGE",
     "WALLS",
     "Pose",
@@ -62,6 +66,8 @@ WALLS: dict[int, str] = {0: "RedWall", 2: "BlueWall", 4: "GreenWall", 6: "Yellow
 
 FLOOR = "WhiteFloor"
 RANGE = "Range"
+POSE_SENSORS = ("PoseX", "PoseY", "Heading")
+"""The sensors of the pose, with ``pose_sensors``."""
 FULL = 7200
 """The size of a wall that fills the view."""
 STEP = 1200
@@ -103,6 +109,8 @@ class SymbolicWorld:
         action_set: ``"4"`` (forward, backward, left, right) or ``"6"`` (forward,
             backward, small and large turns each way: the paper's set A; needs 8 headings).
         pose: the start pose ``(x, y, heading)``; the middle of the box facing north by default.
+        range_cells: how many cells the range sensor reads.
+        pose_sensors: perceive the pose as the sensors :data:`POSE_SENSORS` too.
 
     Raises:
         ModelError: a parameter or the pose is out of range.
@@ -117,6 +125,7 @@ class SymbolicWorld:
         action_set: str = "4",
         pose: Sequence[int] | None = None,
         range_cells: int = 2,
+        pose_sensors: bool = False,
     ) -> None:
         if width < 2 or depth < 2:
             raise ModelError("the box must be at least 2 by 2 cells")
@@ -127,6 +136,7 @@ class SymbolicWorld:
         if action_set == "6" and headings != 8:
             raise ModelError("the 6-action set needs 8 headings")
         self.width, self.depth, self.headings, self.range_cells = width, depth, headings, range_cells
+        self.pose_sensors = pose_sensors
         self._meanings = ACTION_SETS[action_set]
         self._labels = tuple(f"a{i + 1}" for i in range(len(self._meanings)))
         self._pose = self._checked(Pose(*(pose if pose is not None else (width // 2, depth // 2, 0))))
@@ -204,8 +214,10 @@ class SymbolicWorld:
             floor_visible = distance >= 1
         if floor_visible:
             features[FLOOR] = (FLOOR_SIZE, 160, 200)
-        reading = 10 * min(distance, self.range_cells + 1)
-        return Observation(features, {RANGE: reading})
+        sensors = {RANGE: 10 * min(distance, self.range_cells + 1)}
+        if self.pose_sensors:
+            sensors.update(zip(POSE_SENSORS, pose, strict=True))
+        return Observation(features, sensors)
 
     def _distance(self, pose: Pose, heading: int) -> int:
         return {0: pose.y, 2: self.width - 1 - pose.x, 4: self.depth - 1 - pose.y, 6: pose.x}[heading]

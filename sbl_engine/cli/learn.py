@@ -58,11 +58,18 @@ in ``--json``). Bad arguments exit 2 with a message.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import os
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
+
+if TYPE_CHECKING:
+    from sbl_engine.learner import Event
 
 from .arguments import (
     UNTIL,
@@ -93,7 +100,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         help="let the simulated robot learn (and seek a goal)",
         description="One learning run of the simulated robot with one of Table 1's presets.",
     )
-    parser.add_argument("--world", default="box", metavar="W", help="world name or file (default: box)")
+    parser.add_argument(
+        "--world",
+        default="box",
+        metavar="W",
+        help="world name or file: box, box-quiet, grid, grid-observed, ... (default: box)",
+    )
     parser.add_argument(
         "--preset",
         default="A",
@@ -139,15 +151,84 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     add_approach(parser, " (give it again with --resume)")
     add_step_check(parser, " (give it again with --resume)")
     parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
+    parser.add_argument("--trace", metavar="FILE", help="write every event as a JSON line, as sbl demo's trace.jsonl")
     add_beyond(parser, " (give it again with --resume)")
     parser.set_defaults(handler=learn)
 
 
 def learn(args: argparse.Namespace) -> int:
     """Run ``sbl learn``; returns the exit status."""
+    with traced(args.trace) as trace:
+        return _learn(args, trace)
+
+
+@contextlib.contextmanager
+def traced(path: str | None) -> Iterator[Callable[[Event], None] | None]:
+    """A trace writer for ``path`` (``None``: none), written beside it and renamed into place at the end,
+    so that a failed run leaves an earlier trace as it was."""
+    if path is None:
+        yield None
+        return
+    from sbl_engine.reporting import TraceWriter
+
+    target = Path(path)
+    partial = target.with_name(f".{target.name}.partial")
+    try:
+        with TraceWriter(partial) as writer:
+            yield writer
+        os.replace(partial, target)
+    finally:
+        partial.unlink(missing_ok=True)
+
+
+def _both(*sinks: Callable[[Event], None] | None) -> Callable[[Event], None] | None:
+    chosen = [sink for sink in sinks if sink is not None]
+    if not chosen:
+        return None
+
+    def send(event: Event) -> None:
+        for sink in chosen:
+            sink(event)
+
+    return send
+
+
+def _learn_symbolic(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> int:
+    """``sbl learn`` in a symbolic grid world: a goal clause, a seed, a life, a model and a trace."""
+    from sbl_engine.experiments.symbolic import run_symbolic
+    from sbl_rules.io.formats import save_model
+
+    if args.resume is not None or args.goal_scene is not None or args.goal_after or args.interactive:
+        raise SblError(
+            f"sbl learn: --world {args.world} takes --seed, --max-actions, --goal, --out, --trace and --json only"
+        )
+    from sbl_engine.reporting import ProgressPrinter
+
+    printer = None if args.json else ProgressPrinter(sys.stdout)
+    run = run_symbolic(args.world, args.seed, args.max_actions, args.goal, _both(trace, printer))
+    if args.out is not None:
+        save_model(run.agent.to_model(), args.out)
+    summary = run.summary()
+    if args.json:
+        print(json.dumps(summary, sort_keys=True))
+    else:
+        print(
+            f"{summary['world']}, seed {summary['seed']}: {summary['actions']} actions, {summary['predictions']} "
+            f"predictions, {summary['surprises']} surprises, {summary['rules']} rules, {summary['seconds']} s"
+        )
+        if args.out is not None:
+            print(f"model saved to {args.out}")
+    return 0
+
+
+def _learn(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> int:
     from sbl_engine.experiments.checkpoint import DEFAULT_EVERY, EXIT_STATUS, Checkpointer
     from sbl_engine.experiments.run import run_learning
+    from sbl_engine.experiments.symbolic import GRID_WORLDS
     from sbl_rules.io.formats import load_model
+
+    if args.world in GRID_WORLDS:
+        return _learn_symbolic(args, trace)
 
     if args.checkpoint_every is not None and args.out is None:
         raise SblError("sbl learn: --checkpoint-every needs --out")
@@ -161,7 +242,7 @@ def learn(args: argparse.Namespace) -> int:
     switches = beyond(args, "sbl learn")
     from sbl_engine.reporting import ProgressPrinter
 
-    on_event = None if args.json else ProgressPrinter(sys.stdout)
+    on_event = _both(trace, None if args.json else ProgressPrinter(sys.stdout))
     with checkpointer.catching_signals():
         result = run_learning(
             world=args.world,

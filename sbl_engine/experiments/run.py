@@ -62,6 +62,9 @@ __all__ = [
 
 EventSink = Callable[[Event], None]
 
+StepHook = Callable[[Agent, tuple[Event, ...]], None]
+"""Called after every action with the agent and the events of that action."""
+
 CheckpointHook = Callable[[int, Callable[[], WorldModel]], bool]
 """Offered, after every action, the life's action count and a function that builds the model to save
 (rules, learner state and the robot's world, as :meth:`RunResult.model`); returning ``True`` stops the run."""
@@ -297,6 +300,7 @@ def run_learning(
     *,
     continue_run: bool = False,
     checkpoint: CheckpointHook | None = None,
+    on_step: StepHook | None = None,
     planner: PlannerSettings | None = None,
     branching: Branching | None = None,
     priority_learning: str | None = None,
@@ -337,6 +341,8 @@ def run_learning(
             had assigned that very goal already; if the agent no longer pursues it, it was
             reached and the run is over: nothing more is done. So a run resumed from any of its
             checkpoints with the same arguments ends exactly as it would have without stopping.
+        on_step: called after every action with the agent and the events of that action, to measure
+            what the events alone do not show (the observation, the rules in memory).
         checkpoint: offered the model after every action (:data:`CheckpointHook`); returning
             ``True`` stops the run there (``RunResult.interrupted``).
         planner: the planner's settings (:data:`ROBOT_PLANNER` when ``None``); not saved, so a
@@ -436,7 +442,7 @@ def run_learning(
     first = agent.counters.actions if continue_run else 0
     if run.assigned and agent.goal is None:
         first = max_actions
-    return _live(agent, run, first, on_event, checkpoint, start)
+    return _live(agent, run, first, on_event, checkpoint, start, on_step)
 
 
 def reliability_settings(
@@ -502,7 +508,13 @@ def _sees(robot: Robot, observation: Observation, scene: Observation) -> bool:
 
 
 def _live(
-    agent: Agent, run: _Run, first: int, on_event: EventSink | None, checkpoint: CheckpointHook | None, start: float
+    agent: Agent,
+    run: _Run,
+    first: int,
+    on_event: EventSink | None,
+    checkpoint: CheckpointHook | None,
+    start: float,
+    on_step: StepHook | None = None,
 ) -> RunResult:
     surprised: list[int] = []
     plan_lengths: list[int] = []
@@ -520,6 +532,8 @@ def _live(
             if reached:
                 break
         events = agent.step()
+        if on_step is not None:
+            on_step(agent, events)
         surprised.append(sum(1 for event in events if isinstance(event, Surprise)))
         plan_lengths.extend(len(event.plan.steps) for event in events if isinstance(event, PlanFound))
         if reached:
