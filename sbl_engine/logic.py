@@ -46,6 +46,7 @@ __all__ = [
     "needs_exploration",
     "pair_parts",
     "prediction_difference",
+    "redivide",
     "refine",
     "split",
 ]
@@ -179,6 +180,22 @@ def refine(failed: Rule, complement: Rule, reason: Clause, instance: Instance | 
     narrowed = And(d, reason)
     specialised = replace(failed, conditions=And(c1, narrowed))
     updates: dict[str, object] = {"conditions": And(c1, Not(narrowed))}
+    if instance is not None:
+        updates["before_past"], updates["after_past"] = instance
+    return specialised, replace(complement, **updates)  # type: ignore[arg-type]
+
+
+def redivide(failed: Rule, complement: Rule, division: Clause, instance: Instance | None = None) -> tuple[Rule, Rule]:
+    """A refinement that chooses the pair's whole dividing clause anew: ``C1 ∧ D'`` and ``C1 ∧ ¬D'``.
+
+    ``failed`` takes ``division`` in place of its ``D`` and ``complement`` its negation; the
+    predictions never change, and, as in eqs. 7-10, only the complement records ``instance``.
+    """
+    if failed.complement != complement.id or complement.complement != failed.id:
+        raise ModelError(f"rules {failed.id} and {complement.id} are not complementary")
+    c1, _ = pair_parts(failed, complement)
+    specialised = replace(failed, conditions=And(c1, division))
+    updates: dict[str, object] = {"conditions": And(c1, Not(division))}
     if instance is not None:
         updates["before_past"], updates["after_past"] = instance
     return specialised, replace(complement, **updates)  # type: ignore[arg-type]

@@ -110,7 +110,7 @@ def test_verify_on_a_long_run_raises_nothing(headings, action_set):
     world = SymbolicWorld(headings=headings, action_set=action_set, pose=(1, 2, 0))
     agent = Agent(world, seed=11, verify=True)
     counters = agent.run(600)
-    assert counters.splits > 10 and counters.refinements > 10 and counters.abstract_rules > 5
+    assert counters.splits > 10 and counters.refinements > 3 and counters.abstract_rules > 5
 
 
 def test_verify_raises_on_a_violated_identity(monkeypatch):

@@ -16,7 +16,7 @@ from sbl_rules.io import dumps, dumps_yaml, load_model, loads, save_model
 
 ROOT = Path(__file__).resolve().parent.parent
 FORMATS = ("yaml", "json", "sbl")
-SNAPSHOT = (4, 22, 20)
+SNAPSHOT = (7, 24, 20)
 """A life (seed, steps, goal after) that ends with a goal, a planning failure and a failed transition."""
 
 

@@ -61,6 +61,7 @@ from .events import (
     PlanAbandoned,
     PlanFound,
     PlanNotFound,
+    RuleBranched,
     RuleForgotten,
     Source,
     Surprise,
@@ -78,17 +79,14 @@ __all__ = [
     "FAILED_TRANSITIONS",
     "PRIORITY_LEARNING",
     "REASONS",
-    "SEPARATION",
     "STEP_CHECKS",
     "Agent",
     "Subscriber",
 ]
 
-REASONS = ("evidence", "separating", "first")
-"""How splitting and refinement may choose their reason (:mod:`.evidence`)."""
-
-SEPARATION = Branching().min_evidence
-"""With ``reasons="separating"``, the fewest remembered instances on which a reason must separate."""
+REASONS = ("evidence", "first")
+"""How splitting and refinement may choose their reason: against every remembered instance
+(:mod:`.division`), or the paper's first in priority order."""
 
 PRIORITY_LEARNING = ("operator", "action")
 """How the learner may learn creation's operator order (:mod:`.priority`): one order, or one an action."""
@@ -140,14 +138,12 @@ class Agent:
             in view (a plan from there counts on no guess), and end the detour when a plan is found;
             a search that finds none is no setback. Off (default): the detour is always taken whole.
         significance: the smallest differences surprise analysis notices (none by default).
-        reasons: how splitting and refinement choose their reason: ``"evidence"`` (default), the one
-            the last :data:`~.evidence.CAPACITY` instances support best; ``"separating"``, the same,
-            but a surprise is left unexplained when that reason separates the rule's successes
-            from its failures no better than their most common outcome, over at least
-            :data:`SEPARATION` remembered instances (:func:`~.branching.inseparable`); or
-            ``"first"``, the paper's first in priority order (:mod:`.evidence`).
-        branching: where no reason explains a surprise, the rule carries alternative
-            predictions with their counts instead (:mod:`.branching`, section VIII); ``None``
+        reasons: how splitting and refinement choose their reason: ``"evidence"`` (default), the
+            shortest clause that divides every one of the last :data:`~.evidence.CAPACITY` distinct
+            instances of the rule's region by outcome, a rule or pair that no clause divides becoming
+            probabilistic (:mod:`.division`); or ``"first"``, the paper's first in priority order.
+        branching: with ``reasons="first"``, where no reason explains a surprise, the rule carries
+            alternative predictions with their counts instead (:mod:`.branching`, section VIII); ``None``
             (default) is the paper's learner. Not saved: give it again to :meth:`resume`.
         priority_learning: learn the order in which creation applies the operators (section VIII):
             per operator, count the validations and surprises of the rules whose ``P1`` it found, and
@@ -257,7 +253,6 @@ class Agent:
             significance=significance,
             experience=Experience() if reasons != "first" else None,
             branching=branching,
-            separation=SEPARATION if reasons == "separating" else None,
             operators=OperatorRecord(per_action=priority_learning == "action") if priority_learning else None,
             feature_abstraction=feature_abstraction,
             counting=success_rates,
@@ -476,7 +471,7 @@ class Agent:
             self._follow(step, plan_step, _relied_on_surprised(plan_step, outcome.events), before, after, events)
         forgotten = frozenset(
             rule_id for e in outcome.events if isinstance(e, RuleForgotten) for rule_id in (e.rule.id, *e.abstract)
-        )
+        ) | frozenset(rule_id for e in outcome.events if isinstance(e, RuleBranched) for rule_id in e.removed)
         if forgotten:
             self._drop_forgotten(step, forgotten, events)
         return tuple(events)
@@ -539,8 +534,9 @@ class Agent:
         without those just tried in vain from this view (:func:`~.effects.futile`), unless all were."""
         experience = self._learner.experience
         if self._explore_by == "effect" and self._goal is not None and experience is not None:
-            drawn = by_effect(self._actions, experience)
-            vain = futile(experience, self._observation, self._learner.priority, self._learner.significance)
+            recent = experience.recent()
+            drawn = by_effect(self._actions, recent)
+            vain = futile(recent, self._observation, self._learner.priority, self._learner.significance)
             return tuple(action for action in drawn if action not in vain) or drawn
         return self._actions
 
@@ -569,7 +565,7 @@ class Agent:
             matcher=self._matcher,
             settings=self._planner,
             avoid=frozenset(self._failed),
-            experience=self._learner.experience or (),
+            experience=self._learner.experience.recent() if self._learner.experience is not None else (),
         )
         if result.plan is None or not result.plan.steps:
             self._plan_failed = (fingerprint, before)

@@ -12,16 +12,15 @@ with these frequencies".
 
 A rule becomes probabilistic on a surprise that no reason explains:
 
-* splitting or refinement finds no condition that held on the last success
-  and fails now (:func:`~.surprise.candidate_reasons` is empty, or the rule
-  has no last success); or
-* with ``evidence`` on, the reason the learner's experience supports best
-  (:func:`~.evidence.reason_support`) classifies the rule's remembered
-  instances, with this surprise, no better than predicting their most
-  common outcome for all of them, or it is a bare exclusion of the value seen
-  now, ``(F, !=, v)``, which sets this one instance apart and no other: no
-  condition the sensors give separates successes from failures
-  (:func:`inseparable`).
+* with the learner's experience (the default), no clause of a few atoms
+  divides the remembered instances of its region by outcome
+  (:class:`~.division.Inseparable`): the rule, or its pair joined again over
+  ``C1``, then predicts both outcomes, counted over those instances
+  (:func:`undivided`), and is never surprised again;
+* with branching on, the paper's comparison of the last success with the
+  current failure finds no condition that held then and fails now
+  (:func:`~.surprise.candidate_reasons` is empty, or the rule has no last
+  success).
 
 Afterwards every outcome updates it: a validation counts the first branch that
 held (:func:`count_outcome`), and a surprise (no branch held) adds a branch
@@ -38,10 +37,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
+from sbl_engine.logic import pair_parts
 from sbl_rules import And, Branch, Clause, ModelError, Observation, Or, Rule
 from sbl_rules.ops import Op
+from sbl_rules.walkers import negate
 
-from .evidence import Experience, reason_support
+from .division import Inseparable
 from .surprise import EXACT, Significance, change, outcome
 from .validation import predictions_hold
 
@@ -50,10 +51,12 @@ __all__ = [
     "add_branch",
     "count_outcome",
     "held_branch",
-    "inseparable",
     "make_probabilistic",
     "new_branch",
+    "undivided",
 ]
+
+Instance = tuple[Observation, Observation]
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,23 +64,17 @@ class Branching:
     """The switch of probabilistic branching and its bounds (``Agent(branching=Branching())``).
 
     Attributes:
-        evidence: also branch when the experience's best reason separates the rule's
-            instances no better than their most common outcome (:func:`inseparable`).
-        min_evidence: the fewest remembered instances of the rule's region that such a
-            judgement needs.
         max_branches: the most branches a rule carries; a surprise beyond them stays unexplained.
 
     Raises:
-        ModelError: ``min_evidence`` below 1 or ``max_branches`` below 2.
+        ModelError: ``max_branches`` below 2.
     """
 
-    evidence: bool = True
-    min_evidence: int = 5
     max_branches: int = 4
 
     def __post_init__(self) -> None:
-        if self.min_evidence < 1 or self.max_branches < 2:
-            raise ModelError("branching: min_evidence must be at least 1 and max_branches at least 2")
+        if self.max_branches < 2:
+            raise ModelError("branching: max_branches must be at least 2")
 
 
 def held_branch(rule: Rule, before: Observation, after: Observation, significance: Significance = EXACT) -> int | None:
@@ -163,30 +160,40 @@ def _with_branches(rule: Rule, branches: tuple[Branch, ...], before: Observation
     return replace(rule, predictions=predictions, branches=branches, before_past=before, after_past=after)
 
 
-def inseparable(
-    rule: Rule,
-    current: Observation,
-    priority: Sequence[Op],
-    significance: Significance,
-    experience: Experience | None,
-    min_evidence: int,
-) -> bool:
-    """Whether no reason the sensors give separates ``rule``'s successes from its failures.
+def undivided(rule: Rule, complement: Rule | None, found: Inseparable, instance: Instance) -> Rule:
+    """The rule that stands for ``rule`` (and its pair) when no clause divides its region.
 
-    The rule was just surprised on ``current``. Over its remembered instances
-    (at least ``min_evidence``) and this surprise, the best candidate reason
-    (:func:`~.evidence.reason_support`) classifies no more right than saying
-    "the most common outcome" of every one of them, or it is ``(F, !=, v)``
-    (any family): it excludes the value seen now, so it tells this instance
-    apart and predicts nothing about the next. ``False`` without a last
-    success or experience (splitting and refinement then decide).
+    An unsplit rule keeps its conditions and predicts its predictions or their
+    negation. A pair is joined again over ``C1``: the rule split first keeps its id
+    and predicts its own predictions or its complement's. The branches count the
+    remembered instances of the region on which each held (at least 1), and the
+    pair's instance becomes the last success.
     """
-    if experience is None or rule.before_past is None:
-        return False
-    support = reason_support(rule, rule.before_past, current, priority, significance, experience)
-    if support.reason is None or support.region < min_evidence:
-        return False
-    if support.reason.op.relation == "!=":
-        return True
-    failed = support.region - support.held + 1
-    return support.score + 1 <= max(support.held, failed)
+    failed = max(found.failed, 1)
+    held = max(found.held, 1)
+    if complement is None:
+        first, second, conditions = rule.predictions, negate(rule.predictions), rule.conditions
+        counts = (held, failed)
+        base = rule
+    else:
+        conditions, _ = pair_parts(rule, complement)
+        base, other = sorted((rule, complement), key=_age)
+        first, second = base.predictions, other.predictions
+        counts = (held, failed) if base is rule else (failed, held)
+    branches = (Branch(first, counts[0]), Branch(second, counts[1]))
+    before, after = instance
+    return replace(
+        base,
+        conditions=conditions,
+        predictions=Or(first, second),
+        complement=None,
+        explore=False,
+        branches=branches,
+        before_past=before,
+        after_past=after,
+    )
+
+
+def _age(rule: Rule) -> tuple[int, str]:
+    """Rules in the order they were made: numeric ids by number, others after them by name."""
+    return (int(rule.id), "") if rule.id.isdigit() else (1 << 62, rule.id)

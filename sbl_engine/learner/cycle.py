@@ -31,7 +31,8 @@ from sbl_rules import Clause, ModelError, Observation, Rule
 from sbl_rules.ops import Op
 
 from .abstraction import abstract_pair
-from .branching import Branching, add_branch, count_outcome, inseparable, make_probabilistic
+from .branching import Branching, add_branch, count_outcome, make_probabilistic, undivided
+from .division import Inseparable
 from .creation import candidates
 from .events import (
     Event,
@@ -84,10 +85,6 @@ class Learner:
             its instance in it.
         branching: make a rule probabilistic where no reason explains its surprise
             (:mod:`.branching`); ``None`` (default) leaves it unexplained, as the paper does.
-        separation: with ``experience``, leave a surprise unexplained when the reason the
-            experience supports best does not separate the rule's successes from its failures
-            (:func:`~.branching.inseparable`) over at least this many remembered instances of its
-            region; ``None`` (default) splits or refines on that reason all the same.
         operators: per operator, the validations and surprises of the rules it made; when given,
             creation orders ``priority`` by them (:mod:`.priority`), else it uses ``priority`` as given.
         feature_abstraction: after each cycle, give a feature no rule of the action names yet the
@@ -112,7 +109,6 @@ class Learner:
         significance: Significance = EXACT,
         experience: Experience | None = None,
         branching: Branching | None = None,
-        separation: int | None = None,
         operators: OperatorRecord | None = None,
         feature_abstraction: bool = False,
         counting: bool = False,
@@ -120,9 +116,6 @@ class Learner:
     ) -> None:
         self.memory = memory
         self.branching = branching
-        if separation is not None and separation < 1:
-            raise ModelError("separation must be at least 1 remembered instance")
-        self.separation = separation
         self.operators = operators
         self.feature_abstraction = feature_abstraction
         self.transferred = 0
@@ -232,7 +225,7 @@ class Learner:
         return self.memory.duplicate_of(rule, equivalent) is not None
 
     def _maintain(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
-        if rule.branches or self._inseparable(rule, before):
+        if rule.branches:
             return self._unexplained(step, rule, before, after)
         if rule.complement is None:
             return self._split(step, rule, before, after)
@@ -240,16 +233,6 @@ class Learner:
         if complement is None:
             return self._unexplained(step, rule, before, after)
         return self._refine(step, rule, complement, before, after)
-
-    def _inseparable(self, rule: Rule, before: Observation) -> bool:
-        branching = self.branching
-        if branching is not None and branching.evidence:
-            least = branching.min_evidence
-        elif self.separation is not None:
-            least = self.separation
-        else:
-            return False
-        return inseparable(rule, before, self.priority, self.significance, self.experience, least)
 
     def _unexplained(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
         """No reason explains the surprise: with branching on (or for a rule that is probabilistic
@@ -269,10 +252,33 @@ class Learner:
             return add_branch(rule, before, after, self.priority, self.significance, bound)
         return make_probabilistic(rule, before, after, self.priority, self.significance)
 
+    def _undivided(
+        self, step: int, rule: Rule, found: Inseparable, before: Observation, after: Observation
+    ) -> list[Event]:
+        """No clause divides the region's remembered instances: the rule, or its pair joined again over
+        ``C1``, predicts both outcomes with the frequencies the instances gave them (:func:`~.branching.undivided`)."""
+        complement = self.memory.get(rule.complement) if rule.complement is not None else None
+        joined = undivided(rule, complement, found, (before, after))
+        if self.verify:
+            _verify_joined(joined)
+        removed: list[str] = []
+        if complement is not None:
+            other = complement if joined.id == rule.id else rule
+            abstraction = self.memory.abstraction_of((rule.id, complement.id))
+            if abstraction is not None:
+                self.memory.remove(abstraction.id)
+                removed.append(abstraction.id)
+            self.memory.remove(other.id)
+            removed.append(other.id)
+        self.memory.replace(joined)
+        return [RuleBranched(step, joined, joined.branches[-1].prediction, True, tuple(removed))]
+
     def _split(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
         result = split_on_surprise(
             rule, before, after, self.priority, self._peek_id(), self.significance, self.experience
         )
+        if isinstance(result, Inseparable):
+            return self._undivided(step, rule, result, before, after)
         if result is None:
             return self._unexplained(step, rule, before, after)
         if self.verify:
@@ -292,6 +298,8 @@ class Learner:
         result = refine_on_surprise(
             failed, complement, before, after, self.priority, self.significance, self.experience
         )
+        if isinstance(result, Inseparable):
+            return self._undivided(step, failed, result, before, after)
         if result is None:
             return self._unexplained(step, failed, before, after)
         if self.verify:
@@ -388,6 +396,13 @@ def _verify_branching(old: Rule, new: Rule, complement: Rule | None) -> None:
     branch_identity(old, new, sensors=sensors).raise_if_violated()
     if complement is not None:
         pair_identity(new, complement, sensors=sensors).raise_if_violated()
+
+
+def _verify_joined(rule: Rule) -> None:
+    from sbl_engine.prover.theorems import branches_identity
+
+    sensors = _sensors(*(obs for obs in (rule.before_past, rule.after_past) if obs is not None))
+    branches_identity(rule, sensors=sensors).raise_if_violated()
 
 
 def _verify_abstraction(pair: tuple[Rule, Rule], rule: Rule, before: Observation, after: Observation) -> None:

@@ -123,13 +123,16 @@ class RuleRefined:
 class RuleBranched:
     """A surprise no reason explains gave ``rule`` a new branch, ``branch`` (:mod:`.branching`).
 
-    ``new`` is true when the rule just became probabilistic (its old predictions are its first branch).
+    ``new`` is true when the rule just became probabilistic (its old predictions are its first branch);
+    ``removed`` are the ids of the rules it stands for now, removed from the model (a complement joined
+    into it, and the pair's abstract rule).
     """
 
     step: int
     rule: Rule
     branch: Clause
     new: bool
+    removed: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)

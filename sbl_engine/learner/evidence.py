@@ -1,54 +1,46 @@
-"""Evidence for surprise analysis: the learner's recent experience, and the reason it best supports.
+"""The learner's experience: the distinct instances it remembers, the evidence for every reason.
 
-Splitting and refinement look for ``C2``/``C3``, a condition that held on the
-rule's last success ("before past") and fails now ("before current"). The
-paper takes the first such condition in priority order (section VI.E). On a
-real robot many conditions tell two scenes apart — a floor that vanished, a
-far wall that came into view — and the first in priority order is seldom the
-one that decides the outcome; a rule specialised on it is surprised again at
-once, and its conditions grow without end.
+The paper records one instance against each rule, its last success, and
+compares it with the current failure to find a reason (section VI.E). One
+pair of instances says nothing of the others a rule has met, so a reason
+chosen from it is soon contradicted. The learner therefore also remembers its
+last :data:`CAPACITY` distinct instances (:class:`Experience`): splitting and
+refinement choose their reasons against all of them (:mod:`.division`), and
+the planner reads the most recent :data:`RECENT` for its magnitudes.
 
-Here the learner also remembers its last :data:`CAPACITY` instances
-(:class:`Experience`) and, among every condition that separates the two
-"before" observations (:func:`~.surprise.candidate_reasons`), chooses the one that best
-separates, over the instances where the rule's conditions held for its
-action, those on which its predictions held from those on which they failed
-(:func:`supported_reason`): a one-level decision stump. Its comparison values
-are the midpoint of the two "before" values and the midpoints between
-remembered values that lie between them. Ties go to the paper's order:
-priority-major, features by name, thresholds nearest the midpoint. With no
-experience the choice is the paper's (:func:`~.surprise.reason`).
-``docs/algorithm.md`` (*Evidence for a reason*) gives the reasons.
+An instance met again is not stored twice: it moves to the newest place. In a
+world with finitely many states the experience then holds every state the
+robot has met once it has met them all.
 """
 
 from __future__ import annotations
 
-from collections import deque
-from collections.abc import Iterable, Iterator, Sequence
-from dataclasses import dataclass
+from collections import OrderedDict
+from collections.abc import Iterable, Iterator
 
-from sbl_engine.semantics import condition_holds, holds
-from sbl_rules import Condition, Observation, Rule
-from sbl_rules.ops import Op
+from sbl_engine.semantics import holds
+from sbl_rules import Clause, Observation
 
-from .surprise import Significance, candidate_reasons, reason
-from .validation import validate
+__all__ = ["CAPACITY", "RECENT", "Experience", "Instance"]
 
-__all__ = ["CAPACITY", "Experience", "Instance", "Support", "reason_support", "supported_reason"]
+CAPACITY = 1000
+"""How many distinct instances the learner remembers."""
 
-CAPACITY = 200
-"""How many recent instances the learner remembers."""
+RECENT = 200
+"""How many of the most recent instances the planner and exploration read."""
 
 Instance = tuple[Observation, str, Observation]
 """One experience: the observation before, the action, the observation after."""
 
 
 class Experience:
-    """The learner's most recent instances (before, action, after), oldest first, at most ``capacity``."""
+    """The learner's distinct instances (before, action, after), oldest first, at most ``capacity``."""
 
     def __init__(self, instances: Iterable[Instance] = (), capacity: int = CAPACITY) -> None:
         self.capacity = capacity
-        self._instances: deque[Instance] = deque(instances, maxlen=capacity)
+        self._instances: OrderedDict[Instance, None] = OrderedDict()
+        for instance in instances:
+            self.record(*instance)
 
     def __len__(self) -> int:
         return len(self._instances)
@@ -60,74 +52,24 @@ class Experience:
         return reversed(self._instances)
 
     def record(self, before: Observation, action: str, after: Observation) -> None:
-        """Remember one instance (the oldest is forgotten when full)."""
-        self._instances.append((before, action, after))
+        """Remember one instance; one met before becomes the newest, and the oldest goes when full."""
+        instance = (before, action, after)
+        if instance in self._instances:
+            self._instances.move_to_end(instance)
+            return
+        self._instances[instance] = None
+        if len(self._instances) > self.capacity:
+            self._instances.popitem(last=False)
 
-    def region(self, rule: Rule) -> list[tuple[Observation, Observation]]:
-        """The remembered instances of ``rule``'s action on which its conditions held."""
-        return [(b, a) for b, act, a in self._instances if act == rule.action and holds(rule.conditions, b)]
+    def recent(self, count: int = RECENT) -> tuple[Instance, ...]:
+        """The ``count`` most recent instances, oldest first."""
+        newest = []
+        for instance in reversed(self._instances):
+            if len(newest) == count:
+                break
+            newest.append(instance)
+        return tuple(reversed(newest))
 
-
-@dataclass(frozen=True, slots=True)
-class _Scored:
-    condition: Condition
-    score: int
-
-
-@dataclass(frozen=True, slots=True)
-class Support:
-    """How well the best reason for a surprise separates the rule's remembered instances.
-
-    Attributes:
-        reason: the best candidate reason, or ``None`` when no condition separates the two "before"s.
-        score: the remembered instances of the rule's region it classifies right.
-        region: the remembered instances of the rule's region.
-        held: how many of them the rule's predictions held on.
-    """
-
-    reason: Condition | None
-    score: int
-    region: int
-    held: int
-
-
-def reason_support(
-    rule: Rule,
-    past: Observation,
-    current: Observation,
-    priority: Sequence[Op],
-    significance: Significance,
-    experience: Experience,
-) -> Support:
-    """The reason :func:`supported_reason` chooses, with the evidence it rests on."""
-    region = experience.region(rule)
-    outcomes = [validate(rule, before, after, significance) for before, after in region]
-    befores = [before for before, _ in region]
-    best: _Scored | None = None
-    for candidate in candidate_reasons(past, current, priority, significance, befores):
-        score = sum(condition_holds(candidate, obs) == held for obs, held in zip(befores, outcomes, strict=True))
-        if best is None or score > best.score:
-            best = _Scored(candidate, score)
-    if best is None:
-        return Support(None, 0, len(region), sum(outcomes))
-    return Support(best.condition, best.score, len(region), sum(outcomes))
-
-
-def supported_reason(
-    rule: Rule,
-    past: Observation,
-    current: Observation,
-    priority: Sequence[Op],
-    significance: Significance,
-    experience: Experience | None,
-) -> Condition | None:
-    """The reason for ``rule``'s surprise that the remembered instances support best.
-
-    The score of a candidate is the number of remembered instances of the
-    rule's region it classifies right: true where the rule's predictions held,
-    false where they failed. The first candidate with the best score wins;
-    with no remembered instance in the region this is :func:`~.surprise.reason`.
-    """
-    if experience is None or not experience.region(rule):
-        return reason(past, current, priority, significance)
-    return reason_support(rule, past, current, priority, significance, experience).reason
+    def region(self, conditions: Clause, action: str) -> list[tuple[Observation, Observation]]:
+        """The remembered instances of ``action`` on which ``conditions`` held, as (before, after)."""
+        return [(b, a) for b, act, a in self._instances if act == action and holds(conditions, b)]

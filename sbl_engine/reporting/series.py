@@ -75,6 +75,12 @@ def _count(record: TraceRecord, counts: dict[str, int], known: set[str]) -> None
         known.difference_update(gone)
         counts["rules"] -= 1 + len(gone)
         counts["abstract_rules"] -= len(gone)
+    if record["event"] == "RuleBranched":
+        removed = record.get("removed", ())
+        gone = [rule_id for rule_id in removed if rule_id in known]
+        known.difference_update(gone)
+        counts["rules"] -= len(removed)
+        counts["abstract_rules"] -= len(gone)
     if record["event"] == "RuleAbstracted":
         rule_id = _abstract_id(record)
         if rule_id not in known:
