@@ -15,7 +15,7 @@ Usage::
 
     python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
         [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
-        [--explore-by effect|action] [--support SHARE] [--reasons evidence|separating|first] [--budget N]
+        [--explore-by effect|action] [--support SHARE] [--reasons evidence|first] [--budget N]
         [--branching] [--detour-ends-in-view] [--size-steps fixed|learned] [--at-least INCHES]
 
 ``--json`` prints one JSON object (the arguments, the code's

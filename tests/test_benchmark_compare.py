@@ -50,7 +50,7 @@ def test_the_worst_ten_consecutive_seeds_of_each_side():
 def test_reports_of_one_side_are_joined_and_the_arguments_that_differ_are_named(tmp_path, capsys):
     first = write(tmp_path / "a.json", [run(0, 70), run(1, None)], budget=600, reasons="evidence")
     second = write(tmp_path / "b.json", [run(2, 80)], reasons="evidence")
-    other = write(tmp_path / "c.json", [run(0, 70), run(1, 90), run(2, 75)], budget=600, reasons="separating")
+    other = write(tmp_path / "c.json", [run(0, 70), run(1, 90), run(2, 75)], budget=600, reasons="first")
     assert main(["--base", str(first), str(second), "--other", str(other)]) == 0
     text = capsys.readouterr().out
     assert text.startswith("3 seeds in both (0-2).")
@@ -58,7 +58,7 @@ def test_reports_of_one_side_are_joined_and_the_arguments_that_differ_are_named(
         "gained 1; lost none; 1 the same run; of the seeds both reached by plan otherwise, 1 sooner and 0 later."
         in text
     )
-    assert "budget 600, — against 600" in text and "reasons evidence against separating" in text
+    assert "budget 600, — against 600" in text and "reasons evidence against first" in text
     assert main(["--base", str(first), "--other", str(other), "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["gained"] == [1]
 

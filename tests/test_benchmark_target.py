@@ -39,88 +39,55 @@ def run(seed, reached=True, at=70, seen=0, distance=20.0):
     }
 
 
-FLIPS = {
-    330: ({"explore_by": "effect"}, {"support": 0.0}),
-    303: ({"reasons": "evidence"}, {"budget": 600}, {"branching": True}, {"size_steps": "learned"}),
-}
+SEED = 5
+"""A seed whose first 80 actions every switch below changes."""
+
+FLIPS = (
+    {"explore_by": "action"},
+    {"reasons": "first"},
+    {"size_steps": "learned"},
+    {"detour_ends_in_view": True},
+    {"approach": "any"},
+    {"approach": "off"},
+    {"step_check": "forecast"},
+)
 
 
-@pytest.mark.parametrize("seed", sorted(FLIPS))
-def test_a_seed_runs_as_sbl_learn_json_runs_it(seed, capsys):
-    """The same figures as ``sbl learn --json`` with ``--explore-by``, ``--support``, ``--reasons`` and
-    ``--budget`` set (noting where the robot was when the goal was given changes nothing), and each of them,
-    and ``--branching``, reaches the run: in 80 actions seed 330 reaches the goal at 74 by effect and not by
-    action, and is surprised 53 times rather than 37 with the paper's planner (``--support 0``); seed 303
-    is surprised 54 times with ``--reasons separating`` and 49 with ``evidence``, reaches the goal at 72 with
-    a budget of 600 nodes a search and not within 80 actions with 300, and is surprised 49 times with
-    branching and 43 with ``--size-steps learned``."""
-    chosen = {"explore_by": "action", "support": 0.5, "reasons": "separating", "budget": 300}
-    options = ["--explore-by", "action", "--support", "0.5", "--reasons", "separating", "--budget", "300"]
-    argv = ["learn", "--world", "box", "--preset", "A", "--seed", str(seed), "--goal-scene", "red-blue"]
-    assert sbl([*argv, "--goal-after", "60", "--max-actions", "80", *options, "--json"]) == 0
-    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
-    ours = run_seed((Target(max_actions=80, **chosen), seed))
+def figures(run):
+    return run["goal_at"], run["actions"], run["surprises"]
+
+
+def same_run(printed, ours):
+    """``sbl learn --json``'s figures are ``run_seed``'s (less the time, and the distance it alone reports)."""
     assert {k: v for k, v in ours.items() if k not in ("seconds", "distance_at_goal")} == {
         k: v for k, v in printed.items() if k != "seconds"
     }
+
+
+def test_a_seed_runs_as_sbl_learn_json_runs_it(capsys):
+    """The same figures as ``sbl learn --json`` with ``--explore-by``, ``--support``, ``--reasons``, ``--budget``,
+    ``--approach`` and ``--step-check`` set (noting where the robot was when the goal was given changes nothing)."""
+    chosen = {"explore_by": "action", "support": 0.5, "reasons": "first", "budget": 300}
+    chosen |= {"approach": "any", "step_check": "forecast"}
+    options = ["--explore-by", "action", "--support", "0.5", "--reasons", "first", "--budget", "300"]
+    options += ["--approach", "any", "--step-check", "forecast"]
+    argv = ["learn", "--world", "box", "--preset", "A", "--seed", str(SEED), "--goal-scene", "red-blue"]
+    assert sbl([*argv, "--goal-after", "60", "--max-actions", "80", *options, "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
+    ours = run_seed((Target(max_actions=80, **chosen), SEED))
+    same_run(printed, ours)
     assert 0 < ours["distance_at_goal"] < 48 * 2**0.5
-    figures = ours["goal_at"], ours["actions"], ours["surprises"]
-    for change in FLIPS[seed]:
-        other = run_seed((Target(max_actions=80, **{**chosen, **change}), seed))
-        assert (other["goal_at"], other["actions"], other["surprises"]) != figures, change
 
 
-def test_detour_ends_in_view_reaches_the_run():
-    """In 80 actions seed 16 is surprised 44 times when a detour ends at a plan found with the goal's features
-    in view, and 49 times when its detours are taken whole."""
-    whole = run_seed((Target(max_actions=80), 16))
-    ended = run_seed((Target(max_actions=80, detour_ends_in_view=True), 16))
-    assert (whole["surprises"], ended["surprises"]) == (49, 44)
+@pytest.mark.parametrize("change", FLIPS, ids=lambda change: "-".join(f"{k}={v}" for k, v in change.items()))
+def test_every_switch_reaches_the_run(change):
+    """Each switch, set against the defaults, changes when the goal is reached or how often the robot is surprised."""
+    default = run_seed((Target(max_actions=80), SEED))
+    assert figures(run_seed((Target(max_actions=80, **change), SEED))) != figures(default), change
 
 
-def test_approach_reaches_the_run_as_sbl_learn_runs_it(capsys):
-    """In 80 actions seed 21 reaches the goal at 75 taking the first step towards the forecast nearest the
-    goal after a search that found no plan, as ``sbl learn --approach`` runs it, and not at all with every
-    exploratory action drawn."""
-    toward = run_seed((Target(max_actions=80, approach="any"), 21))
-    drawn = run_seed((Target(max_actions=80, approach="off"), 21))
-    assert (toward["goal_at"], drawn["goal_at"]) == (75, None)
-    argv = ["learn", "--seed", "21", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "80"]
-    assert sbl([*argv, "--approach", "--json"]) == 0
-    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
-    assert {k: v for k, v in printed.items() if k != "seconds"} == {
-        k: v for k, v in toward.items() if k not in ("seconds", "distance_at_goal")
-    }
-
-
-def test_the_approach_in_view_is_the_default_and_reaches_the_run_as_sbl_learn_runs_it(capsys):
-    """In 90 actions seed 1038 reaches the goal at 77 stepping towards the nearest forecast that keeps the goal
-    scene in view after a search that found no plan (the default, ``--approach in-view``), and not at all with
-    every exploratory action drawn (``--approach off``; it reaches the goal at 141 in 400)."""
-    in_view = run_seed((Target(max_actions=90), 1038))
-    drawn = run_seed((Target(max_actions=90, approach="off"), 1038))
-    assert Target().approach == "in-view" and (in_view["goal_at"], drawn["goal_at"]) == (77, None)
-    argv = ["learn", "--seed", "1038", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "90"]
-    assert sbl([*argv, "--approach", "in-view", "--json"]) == 0
-    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
-    assert {k: v for k, v in printed.items() if k != "seconds"} == {
-        k: v for k, v in in_view.items() if k not in ("seconds", "distance_at_goal")
-    }
-
-
-def test_steps_judged_by_their_rules_are_the_default_and_reach_the_run_as_sbl_learn_runs_it(capsys):
-    """In 80 actions seed 24 reaches the goal at 66 when a plan step whose prediction rules held goes on though
-    its forecast was off (the default, ``--step-check rules``), and not at all when such a step drops the plan
-    (``--step-check forecast``; it reaches the goal at 122 in 400)."""
-    by_rules = run_seed((Target(max_actions=80), 24))
-    by_forecast = run_seed((Target(max_actions=80, step_check="forecast"), 24))
-    assert Target().step_check == "rules" and (by_rules["goal_at"], by_forecast["goal_at"]) == (66, None)
-    argv = ["learn", "--seed", "24", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "80"]
-    assert sbl([*argv, "--step-check", "forecast", "--json"]) == 0
-    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
-    assert {k: v for k, v in printed.items() if k != "seconds"} == {
-        k: v for k, v in by_forecast.items() if k not in ("seconds", "distance_at_goal")
-    }
+def test_the_robot_s_defaults_are_the_approach_in_view_and_steps_judged_by_their_rules():
+    assert (Target().approach, Target().step_check, Target().explore_by) == ("in-view", "rules", "effect")
 
 
 def test_the_distance_is_from_the_goal_pose_where_the_goal_was_given():
@@ -182,7 +149,7 @@ def test_fewer_than_ten_seeds_are_not_judged():
     assert "--max-actions 400`" in markdown([run(0)], Target())
     assert "--max-actions 400 --explore-by action`" in markdown([run(0)], Target(explore_by="action"))
     assert "--max-actions 400 --support 0.5`" in markdown([run(0)], Target(support=0.5))
-    assert "--max-actions 400 --reasons separating`" in markdown([run(0)], Target(reasons="separating"))
+    assert "--max-actions 400 --reasons first`" in markdown([run(0)], Target(reasons="first"))
     assert "--max-actions 400 --budget 1200`" in markdown([run(0)], Target(budget=1200))
     assert "--max-actions 400 --size-steps learned`" in markdown([run(0)], Target(size_steps="learned"))
     assert "--max-actions 400 --branching`" in markdown([run(0)], Target(branching=True))

@@ -313,6 +313,8 @@ class Coin:
 
 
 def live(branching: Branching | None, actions: int = 150, **settings: object) -> tuple[Agent, list]:
+    """The paper's reasons (``reasons="first"``) on the coin, with or without the branching switch."""
+    settings.setdefault("reasons", "first")
     agent = Agent(Coin(5), seed=1, exploration="random", branching=branching, **settings)
     events: list = []
     agent.subscribe(events.append)
@@ -368,18 +370,25 @@ def test_a_checkpointed_branching_run_resumes_byte_identical():
     agent, _ = live(Branching(), actions=120)
     whole = dumps(agent.to_model(), "yaml")
     coin = Coin(5)
-    first = Agent(coin, seed=1, exploration="random", branching=Branching())
+    first = Agent(coin, seed=1, exploration="random", branching=Branching(), reasons="first")
     first.run(60)
     saved = loads(dumps(first.to_model(), "sbl"), "sbl")
     assert any(rule.branches for rule in saved.rules)
-    resumed = Agent.resume(saved, environment=coin, exploration="random", branching=Branching())
+    resumed = Agent.resume(saved, environment=coin, exploration="random", branching=Branching(), reasons="first")
     resumed.run(60)
     assert dumps(resumed.to_model(), "yaml") == whole
 
 
+def test_the_default_learner_makes_the_coin_probabilistic_without_the_switch():
+    agent, events = live(None, reasons="evidence", verify=True)
+    assert [rule for rule in agent.rules if rule.branches]
+    assert not any(isinstance(event, SurpriseUnexplained) for event in events)
+    assert check_model(agent.to_model()) == []
+
+
 def test_switched_off_the_learner_is_the_papers():
     agent, events = live(None, actions=120)
-    default = Agent(Coin(5), seed=1, exploration="random")
+    default = Agent(Coin(5), seed=1, exploration="random", reasons="first")
     default.run(120)
     assert dumps(default.to_model(), "yaml") == dumps(agent.to_model(), "yaml")
     assert not any(rule.branches for rule in agent.rules)
@@ -420,8 +429,6 @@ def test_the_console_and_the_trace_tell_a_branching():
 def test_branching_settings_are_checked():
     with pytest.raises(ModelError):
         Branching(max_branches=1)
-    with pytest.raises(ModelError):
-        Branching(min_evidence=0)
 
 
 def test_sbl_learn_with_branching_resumed_from_a_checkpoint_ends_byte_identical(tmp_path):

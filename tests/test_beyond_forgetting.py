@@ -259,13 +259,15 @@ def test_a_plain_rule_is_forgotten_alone():
     assert done.repaired is None and done.abstract == () and [r.id for r in memory] == ["2"]
 
 
-# The learner with forgetting, in a world that changes
+# The learner with forgetting, in a world that changes: the paper's reasons, which forgetting was made for
 
 
 def _rewired_life(seed: int, forgetting: Forgetting, goal: bool = False) -> tuple[Agent, list[object]]:
     world = Rewired(SymbolicWorld())
     planner = PlannerSettings(budget=120, reliability_cost=1.0)
-    agent = Agent(world, seed=seed, forgetting=forgetting, success_rates=True, verify=not goal, planner=planner)
+    agent = Agent(
+        world, seed=seed, forgetting=forgetting, success_rates=True, verify=not goal, planner=planner, reasons="first"
+    )
     events: list[object] = []
     agent.subscribe(events.append)
     for index in range(400 if not goal else 260):
@@ -345,7 +347,7 @@ def test_a_life_with_forgetting_resumes_exactly_from_any_file():
 
     def life(cut: int | None) -> tuple[str, int]:
         world = SymbolicWorld()
-        agent = Agent(world, seed=5, forgetting=forgetting, success_rates=True)
+        agent = Agent(world, seed=5, forgetting=forgetting, success_rates=True, reasons="first")
         forgotten: list[object] = []
         agent.subscribe(lambda event: forgotten.append(event) if isinstance(event, RuleForgotten) else None)
         for index in range(200):
@@ -354,7 +356,9 @@ def test_a_life_with_forgetting_resumes_exactly_from_any_file():
             if index == cut:
                 format = ("yaml", "json", "sbl")[index % 3]
                 model = loads(dumps(agent.to_model(), format), format)
-                agent = Agent.resume(model, environment=world, forgetting=forgetting, success_rates=True)
+                agent = Agent.resume(
+                    model, environment=world, forgetting=forgetting, success_rates=True, reasons="first"
+                )
             agent.step()
         return dumps(agent.to_model(), "yaml"), len(forgotten)
 

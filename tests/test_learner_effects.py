@@ -185,9 +185,12 @@ def vain_retries(explore_by):
     _, agent = set_a(6, explore_by=explore_by, patience=1, detour=1000)
     agent.run(200)
     agent.set_goal(Observation({"BlueWall": (9999, 1, 1)}))
-    sources = [e.source for _ in range(200) for e in agent.step() if isinstance(e, ActionChosen)]
-    experience = list(agent.state().experience)
-    assert len(experience) == len(sources) == 200
+    sources, experience = [], []
+    for _ in range(200):
+        before = agent.observation
+        chosen = next(e for e in agent.step() if isinstance(e, ActionChosen))
+        sources.append(chosen.source)
+        experience.append((before, chosen.action, agent.observation))
     retries = 0
     for index, (before, action, after) in enumerate(experience[:-1]):
         retried = sources[index + 1] == "explore" and experience[index + 1][1] == action

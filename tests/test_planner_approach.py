@@ -6,6 +6,7 @@ import pytest
 from hypothesis import given, settings
 
 from sbl_engine.learner import ActionChosen, Agent, PlanNotFound
+from sbl_engine.learner.evidence import Experience
 from sbl_engine.planning import GoalScene, PlannerSettings, search
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import Condition, ModelError, Observation, Prediction, Rule
@@ -90,7 +91,7 @@ def _far_goal_agent(approach, start=(0, 0, 0), at=(4, 5, 4)):
     plan its tiny budget can find (from the default start, facing the red wall, the scene's green wall is
     out of view)."""
     world = SymbolicWorld(pose=(2, 3, 0))
-    learner = Agent(world, seed=0)
+    learner = Agent(world, seed=2)
     learner.run(200)
     goal = world.scene_at(at)
     world.pose = start
@@ -163,7 +164,7 @@ def _search_from(agent, goal, tight):
         GoalScene(goal),
         agent.actions,
         settings=tight,
-        experience=agent.state().experience,
+        experience=Experience(agent.state().experience).recent(),
     )
 
 

@@ -94,8 +94,8 @@ def add_step_check(parser: argparse.ArgumentParser, resumed: str = "") -> None:
     )
 
 
-REASONS = ("evidence", "separating", "first")
-"""``--reasons``' choices, the default first: ``Agent(reasons=...)`` (:mod:`sbl_engine.learner.evidence`)."""
+REASONS = ("evidence", "first")
+"""``--reasons``' choices, the default first: ``Agent(reasons=...)`` (:mod:`sbl_engine.learner.division`)."""
 
 
 def add_reasons(parser: argparse.ArgumentParser, resumed: str = "") -> None:
@@ -104,9 +104,9 @@ def add_reasons(parser: argparse.ArgumentParser, resumed: str = "") -> None:
         "--reasons",
         choices=REASONS,
         default=REASONS[0],
-        help="how splitting and refinement choose their reason: the one the remembered instances support best "
-        "(default); the same, but a surprise it does not separate from the rule's successes is left "
-        "unexplained (separating); or the first in priority order, as the paper's learner (first)" + resumed,
+        help="how splitting and refinement choose their reason: the shortest clause consistent with every "
+        "remembered instance, a region none divides becoming probabilistic (evidence, the default); or the first "
+        "in priority order, as the paper's learner (first)" + resumed,
     )
 
 

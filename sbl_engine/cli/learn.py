@@ -20,11 +20,9 @@ While a goal stands, exploration draws every group of actions with alike
 learned effects equally often (``--explore-by effect``, the default;
 :mod:`sbl_engine.learner.effects`) or every action (``--explore-by action``,
 the paper's robot); a resumed run needs the same again. ``--reasons`` says how
-splitting and refinement choose their reason: the one the remembered instances
-support best (``evidence``, the default), the same but leaving unexplained a
-surprise it does not separate (``separating``; measured in session 20 and not made
-the default, ``docs/algorithm.md``), or the paper's first in priority order
-(``first``); a resumed run needs the same again.
+splitting and refinement choose their reason: the shortest clause consistent with
+every remembered instance (``evidence``, the default, ``docs/algorithm.md``), or the
+paper's first in priority order (``first``); a resumed run needs the same again.
 Live progress is printed one line an event (rules created, split and
 refined, surprises, plans, the goal), in the spirit of the paper's Fig. 4,
 then a summary; ``--json`` prints instead, as the last line, one JSON

@@ -166,8 +166,9 @@ def undivided(rule: Rule, complement: Rule | None, found: Inseparable, instance:
     An unsplit rule keeps its conditions and predicts its predictions or their
     negation. A pair is joined again over ``C1``: the rule split first keeps its id
     and predicts its own predictions or its complement's. The branches count the
-    remembered instances of the region on which each held (at least 1), and the
-    pair's instance becomes the last success.
+    remembered instances of the region on which each held (at least 1), the
+    pair's instance becomes the last success, and the trials and successes the
+    two rules counted are the joined rule's.
     """
     failed = max(found.failed, 1)
     held = max(found.held, 1)
@@ -181,6 +182,7 @@ def undivided(rule: Rule, complement: Rule | None, found: Inseparable, instance:
         first, second = base.predictions, other.predictions
         counts = (held, failed) if base is rule else (failed, held)
     branches = (Branch(first, counts[0]), Branch(second, counts[1]))
+    partners = (rule,) if complement is None else (rule, complement)
     before, after = instance
     return replace(
         base,
@@ -191,6 +193,8 @@ def undivided(rule: Rule, complement: Rule | None, found: Inseparable, instance:
         branches=branches,
         before_past=before,
         after_past=after,
+        trials=sum(r.trials for r in partners),
+        successes=sum(r.successes for r in partners),
     )
 
 
