@@ -307,8 +307,14 @@ def plot(results: list[dict[str, Any]], path: Path) -> None:
         cv2.putText(image, label, (x_of(i) - 12, height - margin + 20), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (40, 40, 40))
     cv2.putText(image, "actions", (width // 2 - 30, height - 20), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (40, 40, 40))
     cv2.putText(
-        image, "share of actions surprised (mean over seeds; dashed: the floor)", (margin, 35),
-        cv2.FONT_HERSHEY_SIMPLEX, 0.6, (40, 40, 40), 1, cv2.LINE_AA,
+        image,
+        "share of actions surprised (mean over seeds; dashed: the floor)",
+        (margin, 35),
+        cv2.FONT_HERSHEY_SIMPLEX,
+        0.6,
+        (40, 40, 40),
+        1,
+        cv2.LINE_AA,
     )
     for k, world in enumerate(WORLDS):
         rows = [r for r in results if r["world"] == world]

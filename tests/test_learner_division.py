@@ -19,7 +19,7 @@ scenes = st.builds(
     lambda size, x, floor, reading: Observation(
         {"RedWall": (size, x, 70), **({"WhiteFloor": (3000, 160, 200)} if floor else {})}, {"Range": reading}
     ),
-    st.integers(0, 20) .map(lambda n: 600 * n),
+    st.integers(0, 20).map(lambda n: 600 * n),
     st.integers(0, 8).map(lambda n: 40 * n),
     st.booleans(),
     st.integers(0, 5).map(lambda n: 10 * n),
@@ -76,7 +76,8 @@ def test_p2_holds_on_every_remembered_failure():
 
 def test_a_split_with_experience_divides_the_region_it_remembers():
     grown = Observation({"RedWall": (4800, 160, 70), "WhiteFloor": (3000, 160, 200)})
-    rule = Rule("1", Condition("RedWall", "%"), "FORWARD", Prediction("RedWall", ">"), before_past=FAR, after_past=grown)
+    grows = Prediction("RedWall", ">")
+    rule = Rule("1", Condition("RedWall", "%"), "FORWARD", grows, before_past=FAR, after_past=grown)
     experience = Experience([(FARTHER, "FORWARD", FAR), (FAR, "FORWARD", grown), (NEAR, "FORWARD", NEAR)])
     result = split_on_surprise(rule, NEAR, NEAR, DEFAULT_PRIORITY, "2", experience=experience)
     assert isinstance(result, SplitResult)

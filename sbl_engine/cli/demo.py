@@ -42,7 +42,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import sys
 import time
 from collections.abc import Sequence
@@ -157,10 +156,7 @@ def _learn(seed: int, max_actions: int, trace_path: Path) -> tuple[RunResult, li
     """The demo's run, printed live and traced to ``trace_path`` (renamed into place at the end)."""
     from sbl_engine.experiments.run import run_learning
     from sbl_engine.learner import ActionChosen
-    from sbl_engine.reporting import TraceWriter
-
-    partial = trace_path.with_name(f".{trace_path.name}.partial")
-    from sbl_engine.reporting import ProgressPrinter
+    from sbl_engine.reporting import ProgressPrinter, trace_file
 
     printer = ProgressPrinter(sys.stdout, every=PROGRESS_EVERY)
     actions: list[str] = []
@@ -171,21 +167,17 @@ def _learn(seed: int, max_actions: int, trace_path: Path) -> tuple[RunResult, li
         if isinstance(event, ActionChosen):
             actions.append(event.action)
 
-    try:
-        with TraceWriter(partial) as trace:
-            result = run_learning(
-                world="box",
-                preset=PRESET,
-                seed=seed,
-                max_actions=max_actions,
-                goal=GOAL,
-                goal_after=GOAL_AFTER,
-                on_event=on_event,
-                reach_by_plan=REACH_BY_PLAN,
-            )
-        os.replace(partial, trace_path)
-    finally:
-        partial.unlink(missing_ok=True)
+    with trace_file(trace_path) as trace:
+        result = run_learning(
+            world="box",
+            preset=PRESET,
+            seed=seed,
+            max_actions=max_actions,
+            goal=GOAL,
+            goal_after=GOAL_AFTER,
+            on_event=on_event,
+            reach_by_plan=REACH_BY_PLAN,
+        )
     return result, actions
 
 

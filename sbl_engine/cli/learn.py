@@ -58,10 +58,8 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
-import os
 import sys
 from collections.abc import Callable, Iterator
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
@@ -162,21 +160,14 @@ def learn(args: argparse.Namespace) -> int:
 
 @contextlib.contextmanager
 def traced(path: str | None) -> Iterator[Callable[[Event], None] | None]:
-    """A trace writer for ``path`` (``None``: none), written beside it and renamed into place at the end,
-    so that a failed run leaves an earlier trace as it was."""
+    """The trace of ``--trace`` (:func:`~sbl_engine.reporting.trace_file`), or ``None`` without it."""
     if path is None:
         yield None
         return
-    from sbl_engine.reporting import TraceWriter
+    from sbl_engine.reporting import trace_file
 
-    target = Path(path)
-    partial = target.with_name(f".{target.name}.partial")
-    try:
-        with TraceWriter(partial) as writer:
-            yield writer
-        os.replace(partial, target)
-    finally:
-        partial.unlink(missing_ok=True)
+    with trace_file(path) as writer:
+        yield writer
 
 
 def _both(*sinks: Callable[[Event], None] | None) -> Callable[[Event], None] | None:

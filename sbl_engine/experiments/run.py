@@ -368,7 +368,8 @@ def run_learning(
             with alike remembered effects, so that set A's two drives get half of the draws rather than
             a third; ``"action"``, every action, as the paper's robot. A continued run must be given the same.
         reasons: how splitting and refinement choose their reason (``Agent(reasons=...)``,
-            :mod:`sbl_engine.learner.division`): ``"evidence"`` (default) or the paper's ``"first"``. A continued run must be given the same.
+            :mod:`sbl_engine.learner.division`): ``"evidence"`` (default) or the paper's ``"first"``. A continued
+            run must be given the same.
         detour_ends_in_view: the detour of exploration after failed plans ends when a plan is found with
             every feature of the goal scene in view (``Agent(detour_ends_in_view=True)``; measured and not the
             robot's default, ``docs/algorithm.md``, *A detour ends at a plan with the goal in view*). A continued

@@ -27,13 +27,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-from sbl_rules import Clause, ModelError, Observation, Rule
+from sbl_rules import Clause, Observation, Rule
 from sbl_rules.ops import Op
 
 from .abstraction import abstract_pair
 from .branching import Branching, add_branch, count_outcome, make_probabilistic, undivided
-from .division import Inseparable
 from .creation import candidates
+from .division import Inseparable
 from .events import (
     Event,
     NoChange,

@@ -37,6 +37,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from itertools import pairwise
 
 from sbl_engine.semantics import attribute, condition_holds, holds, is_present
 from sbl_rules import And, Clause, Condition, Observation, Or, Prediction, Rule
@@ -137,7 +138,7 @@ def _cuts(name: str, family: str, labelled: Labelled) -> list[float | int]:
     values = sorted(by_value)
     return [
         _midpoint(low, high)
-        for low, high in zip(values, values[1:], strict=False)
+        for low, high in pairwise(values)
         if by_value[low] != by_value[high] or len(by_value[low]) > 1
     ]
 
@@ -156,7 +157,7 @@ def _literals(labelled: Labelled, priority: Sequence[Op]) -> list[_Literal]:
     full = (1 << len(labelled)) - 1
     for rank, atom in enumerate(candidate_atoms(labelled, priority)):
         truth = sum(1 << i for i, (obs, _) in enumerate(labelled) if condition_holds(atom, obs))
-        complement = Condition(atom.feature, atom.op.complement, atom.value)
+        complement = Condition(atom.feature, atom.op.complement, atom.value if atom.value is not None else 0)
         for literal, mask in ((atom, truth), (complement, full & ~truth)):
             if mask not in seen and mask not in (0, full):
                 seen.add(mask)

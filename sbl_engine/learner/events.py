@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal
 
-from sbl_rules import Clause, Condition, Observation, Rule
+from sbl_rules import Clause, Observation, Rule
 
 from ..planning.goals import Goal
 from ..planning.planner import Plan
@@ -105,7 +105,7 @@ class RuleSplit:
     step: int
     rule: Rule
     complement: Rule
-    reason: Condition
+    reason: Clause
     new_predictions: Clause | None
 
 
@@ -116,7 +116,7 @@ class RuleRefined:
     step: int
     rule: Rule
     complement: Rule
-    reason: Condition
+    reason: Clause
 
 
 @dataclass(frozen=True, slots=True)

@@ -63,7 +63,7 @@ class Experience:
 
     def recent(self, count: int = RECENT) -> tuple[Instance, ...]:
         """The ``count`` most recent instances, oldest first."""
-        newest = []
+        newest: list[Instance] = []
         for instance in reversed(self._instances):
             if len(newest) == count:
                 break

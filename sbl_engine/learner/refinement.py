@@ -69,7 +69,11 @@ def refine_on_surprise(
     except ModelError:
         return None
     if experience is not None:
-        past = [(r.before_past, r.after_past) for r in (failed, complement) if r.before_past is not None and r.after_past is not None]
+        past = [
+            (r.before_past, r.after_past)
+            for r in (failed, complement)
+            if r.before_past is not None and r.after_past is not None
+        ]
         instances = [*past, *experience.region(c1, failed.action), (before, after)]
         labels = outcomes(failed, c1, instances, significance)
         division = dividing_clause([(b, held) for b, _, held in labels], priority)

@@ -112,4 +112,3 @@ def _last_success(rule: Rule) -> list[tuple[Observation, Observation]]:
     if rule.before_past is None or rule.after_past is None:
         return []
     return [(rule.before_past, rule.after_past)]
-

@@ -13,7 +13,7 @@ from typing import Any
 
 from .console import EventPrinter, ProgressPrinter, format_counters, format_event
 from .series import counters_from_trace
-from .trace import TraceError, TraceRecord, TraceWriter, event_record, observation_data, read_trace
+from .trace import TraceError, TraceRecord, TraceWriter, event_record, observation_data, read_trace, trace_file
 
 __all__ = [
     "PLOT_SIZE",
@@ -30,6 +30,7 @@ __all__ = [
     "plot_trace",
     "read_trace",
     "render_plot",
+    "trace_file",
     "write_plot",
 ]
 

@@ -21,11 +21,13 @@ that is not one.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import os
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from datetime import UTC, datetime
+from pathlib import Path
 from types import TracebackType
 from typing import IO, Any
 
@@ -36,7 +38,15 @@ from ..learner.events import Event
 from ..planning.goals import GoalCondition, GoalScene
 from ..planning.planner import Plan, PlanStep
 
-__all__ = ["TraceError", "TraceRecord", "TraceWriter", "event_record", "observation_data", "read_trace"]
+__all__ = [
+    "TraceError",
+    "TraceRecord",
+    "TraceWriter",
+    "event_record",
+    "observation_data",
+    "read_trace",
+    "trace_file",
+]
 
 TraceRecord = dict[str, Any]
 """One line of a trace: ``step``, ``event`` and the event's fields as JSON data."""
@@ -148,6 +158,23 @@ class TraceWriter:
         self, kind: type[BaseException] | None, error: BaseException | None, traceback: TracebackType | None
     ) -> None:
         self.close()
+
+
+@contextlib.contextmanager
+def trace_file(path: str | os.PathLike[str]) -> Iterator[TraceWriter]:
+    """A :class:`TraceWriter` for a trace that appears at ``path`` only when the run is over.
+
+    The events go to a hidden file beside ``path``, renamed into place when the ``with`` block
+    ends; if it raises, the partial file is removed and an earlier trace at ``path`` is kept.
+    """
+    target = Path(path)
+    partial = target.with_name(f".{target.name}.partial")
+    try:
+        with TraceWriter(partial) as writer:
+            yield writer
+        os.replace(partial, target)
+    finally:
+        partial.unlink(missing_ok=True)
 
 
 def _record(line: str, source: str, number: int) -> TraceRecord:
