@@ -25,9 +25,11 @@ has never seen predicts nothing. The targets are checked on actions 1,500 to
 Usage::
 
     python benchmarks/convergence.py [--seeds N] [--actions K] [--worlds a,b] [--workers K] [--out DIR]
+    python benchmarks/convergence.py --from DIR/results/convergence.json --out DIR
 
 With ``--out DIR`` it writes ``DIR/convergence.md`` (the report), ``DIR/convergence.png`` (the learning
-curves) and ``DIR/results/convergence.json`` (every window of every life). Progress goes to standard error.
+curves) and ``DIR/results/convergence.json`` (every window of every life); ``--from`` writes them again
+from a saved ``convergence.json`` without running a life. Progress goes to standard error.
 """
 
 from __future__ import annotations
@@ -253,16 +255,41 @@ def report(results: list[dict[str, Any]], actions: int) -> str:
         "least 90 % of the floor's; `box` at most 10 % (or 1.5 times the floor). Every world: at most "
         f"{MAX_RULES} prediction rules and no condition longer than {MAX_ATOMS} atoms at the end.",
         "",
+        "What limits it:",
+        "",
+        "- *Surprises recede* because a pair's dividing clause is consistent with every remembered instance of its "
+        "region, and a region no short clause divides becomes one probabilistic rule, never surprised again "
+        "(`docs/algorithm.md`, VI.E and VI.F).",
+        "- *A late surprise in the observed grid* is a state met for the first time, where the shortest clause "
+        "consistent with what was seen generalises wrongly.",
+        "- *The rule count.* Creation makes a rule for each action, feature and its presence or absence whose "
+        "change is new to the model (six actions and six names in the box, 72 such rules before any split). "
+        "Most of the box's regions cannot be divided by six atoms of the camera's sizes and centroids, so they "
+        "end as probabilistic rules, one for each pair.",
+        "- *Validated predictions and coverage* count deterministic rules only: a probabilistic rule states "
+        "frequencies, and a rule of a pair predicts `P1 OR NOT P2`, which asserts no single change; coverage "
+        "counts a change only where a rule's predictions have it as a conjunct. The floor predicts little in the "
+        "box because exact observations seldom recur there.",
+        "",
     ]
     for world in WORLDS:
         rows = [r for r in results if r["world"] == world]
         if not rows:
             continue
         held = sum(all(verdict(r).values()) for r in rows)
+        missed = Counter(name for r in rows for name, ok in verdict(r).items() if not ok)
+        tail = {key: statistics.fmean(r["tail"][key] for r in rows) for key in ("surprised", "validated", "coverage")}
+        model = {key: statistics.fmean(r["model"][key] for r in rows) for key in ("rules", "probabilistic")}
         lines += [
             f"## {world}",
             "",
-            f"{held} of {len(rows)} seeds meet every target.",
+            f"{held} of {len(rows)} seeds meet every target"
+            + (f" (missed: {', '.join(f'{name} in {n}' for name, n in sorted(missed.items()))})." if missed else ".")
+            + f" In the tail, on average: {tail['surprised']:.1%} of actions surprised against the floor's "
+            f"{statistics.fmean(r['floor']['surprised'] for r in rows):.1%}, {tail['validated']:.2f} predictions "
+            f"validated an action, coverage {tail['coverage']:.1%} against the floor's "
+            f"{statistics.fmean(r['floor']['coverage'] for r in rows):.1%}; {model['rules']:.0f} prediction rules, "
+            f"{model['probabilistic']:.0f} of them probabilistic.",
             "",
             "| seed | surprised | floor | validated / action | coverage | floor coverage | rules | probabilistic "
             "| abstract | longest | mean | targets |",
@@ -341,7 +368,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--worlds", default=",".join(WORLDS))
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", type=Path)
+    parser.add_argument("--from", dest="saved", type=Path, help="write the report of a saved convergence.json")
     args = parser.parse_args(argv)
+    if args.saved is not None:
+        saved = json.loads(args.saved.read_text())
+        results, args.actions = saved["results"], saved["actions"]
+        return _write(results, args.actions, args.out)
     worlds = [w for w in args.worlds.split(",") if w]
     jobs = [(world, seed) for world in worlds for seed in range(args.first, args.first + args.seeds)]
     results: list[dict[str, Any]] = []
@@ -350,15 +382,20 @@ def main(argv: list[str] | None = None) -> int:
         for (world, seed), future in zip(jobs, futures, strict=True):
             results.append(future.result())
             print(f"{world} seed {seed}: {results[-1]['tail']} {results[-1]['model']}", file=sys.stderr)
-    text = report(results, args.actions)
-    if args.out is None:
+    return _write(results, args.actions, args.out)
+
+
+def _write(results: list[dict[str, Any]], actions: int, out: Path | None) -> int:
+    """Print the report, or write it, the plot and the results under ``out``."""
+    text = report(results, actions)
+    if out is None:
         print(text)
         return 0
-    (args.out / "results").mkdir(parents=True, exist_ok=True)
-    atomic_write(args.out / "convergence.md", (text + "\n").encode())
-    plot(results, args.out / "convergence.png")
-    data = json.dumps({"actions": args.actions, "results": results}, indent=1, sort_keys=True) + "\n"
-    atomic_write(args.out / "results" / "convergence.json", data.encode())
+    (out / "results").mkdir(parents=True, exist_ok=True)
+    atomic_write(out / "convergence.md", (text + "\n").encode())
+    plot(results, out / "convergence.png")
+    data = json.dumps({"actions": actions, "results": results}, indent=1, sort_keys=True) + "\n"
+    atomic_write(out / "results" / "convergence.json", data.encode())
     return 0
 
 
