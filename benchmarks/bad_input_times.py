@@ -1,4 +1,4 @@
-"""How long sbl takes to refuse each bad input, against the issue's limit of one second.
+"""How long sbl takes to refuse each bad input, against the limit of one second.
 
 Times ``sbl check``'s reading of every committed file of ``tests/data/bad/``
 and of the inputs too big to commit (files over the size limit, clauses
@@ -35,7 +35,7 @@ import corpus  # noqa: E402
 from sbl_engine.cli.check import check_file  # noqa: E402
 
 LIMIT_S = 1.0
-"""The issue's limit: no bad input takes over a second."""
+"""The limit: no bad input takes over a second."""
 
 
 def _median_seconds(action: Callable[[], object], repeats: int) -> float:

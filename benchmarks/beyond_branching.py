@@ -1,4 +1,4 @@
-"""Probabilistic branching (issue 9) against the paper's learner: set G (vision only) and set A.
+"""Probabilistic branching against the paper's learner: set G (vision only) and set A.
 
 For each set, each seed ``0 .. N-1`` and the switch off and on
 (``run_learning(..., branching=Branching())``), one run of the sweep's trial

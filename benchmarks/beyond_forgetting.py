@@ -1,4 +1,4 @@
-"""Issue 9, success rates and forgetting, measured against the paper's configuration.
+"""Success rates and forgetting, measured against the paper's configuration.
 
 Three parts, each over seeds ``0 .. N-1`` and the same seeds for every variant:
 
@@ -7,7 +7,7 @@ Three parts, each over seeds ``0 .. N-1`` and the same seeds for every variant:
   four walls seen from one cell away, in turn) are given from action 100 on.
   Before and after the change: goals reached by plan, surprises; after it:
   actions to the first goal reached by plan and the surprise recovery;
-* ``robot``: the changing-world scenarios of the reliability issue
+* ``robot``: the changing-world scenarios of the robot
   (:data:`~sbl_engine.experiments.robustness.SCENARIOS` ``repaint`` and ``carried``);
 * ``plain``: set A and set B on the robot for 400 actions without a goal
   (surprises, rules); the goal rate of set A is the robot scenarios' first phase.

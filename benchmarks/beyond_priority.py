@@ -1,10 +1,10 @@
-"""Issue 9, learned priority and feature abstraction: measured against the paper's configuration.
+"""Learned priority and feature abstraction: measured against the paper's configuration.
 
 Part ``priority``: sets B and C as given (the paper's good and bad operator
 order) and set C with the learned priority (``--learn-priority operator`` and
 ``action``), seeds ``0 .. N-1``, each as a run without a goal (``--max-actions``,
 default 200: surprises and rules over actions are the clearest signal) and as
-issue 6's goal run (``--goal-scene red-blue --goal-after 60 --max-actions 400``).
+the end-to-end goal run (``--goal-scene red-blue --goal-after 60 --max-actions 400``).
 
 Part ``features``: for learned models of sets A and B (400 actions, no goal),
 how many rules the feature schemas of :mod:`sbl_engine.learner.schemas` stand
@@ -54,7 +54,7 @@ GOAL_CONFIGS = (("B", None), ("C", None), ("C", "action"))
 
 
 def one_run(preset: str, learning: str | None, seed: int, goal: bool, actions: int = 200) -> dict[str, Any]:
-    """One run's figures; with ``goal``, issue 6's goal assignment (red-blue after 60, at most 400 actions)."""
+    """One run's figures; with ``goal``, the end-to-end goal assignment (red-blue after 60, at most 400 actions)."""
     start = time.perf_counter()
     arguments: dict[str, Any] = {"goal": "red-blue", "goal_after": 60, "max_actions": 400} if goal else {}
     arguments.setdefault("max_actions", actions)

@@ -1,8 +1,8 @@
-"""Two codes' runs of issue 6's target compared seed by seed: what one gained and lost against the other.
+"""Two codes' runs of the end-to-end target compared seed by seed: what one gained and lost against the other.
 
 A change to the learner or the planner is judged on the target (``benchmarks/target.py``) by running
-the same seeds both ways. Counting runs by plan says little on its own: in sessions 15-22 nearly every
-change reached the goal in about as many runs as the code before it, but in other runs. This puts the
+the same seeds both ways. Counting runs by plan says little on its own: a change often reaches the
+goal in about as many runs as the code before it, but in other runs. This puts the
 two side by side on the seeds both reports hold: the runs by plan, the failures, the worst ten
 consecutive seeds, the seeds the second report *gained* (reached by plan where the first did not) and
 *lost*, how many runs had the same figures (the same run, for any practical purpose), how many reached
@@ -44,7 +44,7 @@ class ReportError(Exception):
 @dataclass(frozen=True, slots=True)
 class Side:
     """The runs of one side, by seed, and what each of its reports recorded: the target's arguments, the
-    code's ``code_version`` (``None`` in reports older than session 29) and the screen (``None`` unscreened)."""
+    code's ``code_version`` (``None`` in reports that record none) and the screen (``None`` unscreened)."""
 
     runs: dict[int, dict[str, Any]]
     targets: tuple[dict[str, Any], ...]

@@ -1,4 +1,4 @@
-"""How often issue 6's target fails at one code: the rate, its exact bound, and what it says of "9 of any 10".
+"""How often the end-to-end target fails at one code: the rate, its exact bound, and what it says of "9 of any 10".
 
 "At least 9 of any 10 seeds" speaks of every ten seeds, which no finite run can check. What runs measure
 is the rate at which seeds fail, and the criterion fails wherever two failures fall in ten consecutive
@@ -17,7 +17,7 @@ Usage::
     python benchmarks/rate.py REPORT [REPORT ...] [--confidence 0.95] [--code VERSION] [--json]
 
 The reports must be of one target and one code: every report's target arguments and ``code_version`` must
-agree (reports record the code since session 29; an older report's is ``None``, and it pools only with
+agree (a report that records no code has ``None``, and it pools only with
 others that lack it, unless ``--code VERSION`` says which code wrote it), a seed may be in only one report,
 and a screened report (``--at-least``) is refused, since a stratum's rate is not the target's. A file that
 breaks this is named in a one-line error, and the process exits 2.
@@ -175,7 +175,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument(
         "--code",
         metavar="VERSION",
-        help="the code_version of the reports that record none (written before session 29), on your word",
+        help="the code_version of the reports that record none, on your word",
     )
     parser.add_argument("--json", action="store_true", help="print the figures as JSON instead of the table")
     args = parser.parse_args(argv)

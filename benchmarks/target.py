@@ -1,7 +1,7 @@
-"""Issue 6's end-to-end target over many seeds: does the goal come by plan in 9 of any 10?
+"""The end-to-end target over many seeds: does the goal come by plan in 9 of any 10?
 
 The target is ``sbl learn --world box --preset A --goal-scene red-blue --goal-after 60
---max-actions 400``, which "reaches the goal by plan in at least 9 of any 10 seeds". Each seed is
+--max-actions 400`` reaching the goal by plan in at least 9 of any 10 seeds. Each seed is
 one such run, through the same :func:`~sbl_engine.experiments.run.run_learning` call as ``sbl
 learn`` makes with its defaults (the robot's planner, the goal pursued until a plan reaches it).
 The report gives every seed's action at which a plan reached the goal (``—``: not within the

@@ -237,7 +237,7 @@ OPPOSITE = {"forward": "backward", "backward": "forward", "left": "right", "righ
 class Rewired:
     """A symbolic world that changes: once :attr:`rewired` is set, every action does its opposite.
 
-    The environment of the changing-world runs of issue 9's success rates and
+    The environment of the changing-world runs that measure success rates and
     forgetting (``docs/beyond/forgetting.md``): the rules learned before the
     change all become wrong at once, and the learner must notice and relearn.
     """

@@ -5,7 +5,7 @@ bookkeeping: the id of its complementary rule after a split, whether it is an
 abstract rule (used by the planner only) and the pair it was abstracted from,
 whether it is flagged for further exploration (section VII.I), its last
 successful instance ("before past" and "after past"), and, when its learner
-counts them (issue 9's success rates), its trials and successes.
+counts them, its trials and successes (its success rate).
 
 A rule may be *probabilistic* (section VIII, where the sensors cannot
 disambiguate): it carries alternative predictions, :class:`Branch` es, each

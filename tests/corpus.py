@@ -94,7 +94,7 @@ KINDS: dict[str, tuple[str, ...]] = {
     "a world with no walls": ("world_no_walls.yaml", "world_empty_walls.yaml"),
     "an action set of one": ("world_one_action.yaml",),
 }  # fmt: skip
-"""Each kind of bad input the issue lists, with the committed files that are of it."""
+"""Each kind of bad input, with the committed files that are of it."""
 
 DEPTH = 100_000
 """How deep the generated clauses are nested: five times :data:`~sbl_rules.ast.MAX_DEPTH`."""

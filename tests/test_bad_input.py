@@ -25,12 +25,12 @@ from sbl_engine.robot.worldfile import load_world
 from sbl_rules import ModelFileError
 
 HANG_SECONDS = 60
-"""Far beyond the 1 s the issue allows: reaching it means a hang, not a slow machine."""
+"""Far beyond the 1 s a bad input may take: reaching it means a hang, not a slow machine."""
 
 CASES = corpus.cli_cases()
 
 
-def test_the_corpus_holds_every_kind_the_issue_lists():
+def test_the_corpus_holds_every_kind_of_bad_input():
     names = {p.name for p in corpus.corpus_files()}
     missing = {kind: [n for n in files if n not in names] for kind, files in corpus.KINDS.items()}
     assert not any(missing.values()), missing

@@ -1,4 +1,4 @@
-"""The baselines of issue #7: perception, random walk, Q-learning, oracle, the SBL driver and the figures."""
+"""The baselines: perception, random walk, Q-learning, oracle, the SBL driver and the figures."""
 
 import itertools
 import json

@@ -1,4 +1,4 @@
-"""``benchmarks/compare.py``: two codes' runs of issue 6's target, seed by seed."""
+"""``benchmarks/compare.py``: two codes' runs of the end-to-end target, seed by seed."""
 
 import json
 import sys

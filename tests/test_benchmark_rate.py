@@ -1,4 +1,4 @@
-"""``benchmarks/rate.py``: the failure rate of issue 6's target at one code, its exact bound and "9 of any 10"."""
+"""``benchmarks/rate.py``: the failure rate of the end-to-end target at one code, its exact bound and "9 of any 10"."""
 
 import json
 import sys
@@ -34,7 +34,7 @@ def test_the_binomial_chances_are_those_counted_by_hand():
 
 
 def test_with_no_failure_the_bound_is_one_minus_the_root_of_the_chance_left():
-    """0 of 80 still allows 3.7 % at 95 %, the figure the session notes have quoted."""
+    """0 of 80 still allows 3.7 % at 95 %."""
     assert upper_bound(0, 80) == pytest.approx(1 - 0.05 ** (1 / 80))
     assert round(upper_bound(0, 80), 4) == 0.0368
     assert upper_bound(0, 160, 0.99) == pytest.approx(1 - 0.01 ** (1 / 160))

@@ -1,4 +1,4 @@
-"""``benchmarks/target.py``: issue 6's target over seeds, as ``sbl learn`` runs it, and its "9 of any 10"."""
+"""``benchmarks/target.py``: the end-to-end target over seeds, as ``sbl learn`` runs it, and its "9 of any 10"."""
 
 import argparse
 import json

@@ -1,4 +1,4 @@
-"""Probabilistic branching (issue 9, section VIII): rules with alternative predictions and their counts."""
+"""Probabilistic branching (section VIII): rules with alternative predictions and their counts."""
 
 from __future__ import annotations
 

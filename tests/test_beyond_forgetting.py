@@ -1,4 +1,4 @@
-"""Issue 9, success rates and forgetting: counts, their files, the forgetting identity, the planner's preference."""
+"""Success rates and forgetting: counts, their files, the forgetting identity, the planner's preference."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Issue 9: the learned surprise-analysis priority and feature abstraction (section VIII)."""
+"""The learned surprise-analysis priority and feature abstraction (section VIII)."""
 
 import contextlib
 import doctest

@@ -1,4 +1,4 @@
-"""Interruptions of ``sbl learn`` (issue 8): checkpoints, signals, SIGKILL, and exact resumption."""
+"""Interruptions of ``sbl learn``: checkpoints, signals, SIGKILL, and exact resumption."""
 
 from __future__ import annotations
 

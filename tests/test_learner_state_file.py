@@ -1,4 +1,4 @@
-"""The learner's whole state saves to every model file format and resumes exactly (issue 4)."""
+"""The learner's whole state saves to every model file format and resumes exactly."""
 
 from __future__ import annotations
 

@@ -249,8 +249,8 @@ def test_an_uncertain_feature_matches_a_scene_at_a_price():
 def test_a_feature_in_view_that_vanishes_and_comes_back_is_not_guessed():
     """Turning away and back does not make the red wall in view now match any size the scene asks.
 
-    Counted as guessed, it did: the #6 target's seed 4 planned turns in place at the far wall,
-    hoping the floor in view would come back at the goal's size, and never went near the goal."""
+    Counted as guessed, it would: seed 4 of the end-to-end goal run would plan turns in place at the far wall,
+    hoping the floor in view would come back at the goal's size, and never go near the goal."""
     away = Rule("2", RED, "L", Prediction("RedWall", "~"), before_past=FAR, after_past=Observation({}, {"Range": 30}))
     back = Rule("3", Condition("RedWall", "~"), "R", Prediction("RedWall", "%"), before_past=FAR, after_past=FAR)
     turns = ("L", "R")
@@ -329,8 +329,8 @@ def test_a_wall_farther_from_its_size_in_the_scene_is_estimated_farther_without_
 def test_a_long_approach_is_found_within_a_small_budget():
     """Every step towards a far wall must look like progress, or the turns around it use up the budget.
 
-    With each size term capped at four steps (until session 8), the wall stayed "four steps away" until
-    it was within 2.4 times its size in the scene, and the search expanded 42 nodes to find the plan."""
+    With each size term capped at four steps, the wall would stay "four steps away" until
+    it was within 2.4 times its size in the scene, and the search would expand 42 nodes to find the plan."""
     approach = [
         Rule("1", RED, "F", Prediction("RedWall", ">"), before_past=_wall(1000), after_past=_wall(2000)),
         Rule("2", RED, "L", Prediction("RedWall", "x>"), before_past=_wall(1000), after_past=_wall(1000, 180)),
@@ -551,9 +551,9 @@ class Wedged:
 def test_a_step_after_which_the_next_cannot_be_taken_is_not_planned_again_from_there():
     """The plan backs up to bring the range under 30, where it knows how forward steps grow the wall. Backing up
     changes nothing the scene matcher looks at, so the step's outcome counts as expected, but the next step's rule
-    no longer matches. Replanned from the same observation with the same rules, the same plan came back at every
-    action: the #6 target's seed 228 backed into a wall for 100 actions. Now the step is avoided from there, and
-    the search from the same observation finds no plan, so the agent explores."""
+    no longer matches. Replanned from the same observation with the same rules, the same plan would come back at
+    every action: seed 228 of the end-to-end goal run would back into a wall for 100 actions. So the step is avoided
+    from there, and the search from the same observation finds no plan, so the agent explores."""
     near_only = And(RED, Condition("Range", "<", 30))
     forward = Rule("1", near_only, "F", Prediction("RedWall", ">"), before_past=FAR, after_past=NEARER)
     back = Rule("2", RED, "B", Prediction("Range", "<", 30))

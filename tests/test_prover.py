@@ -34,7 +34,7 @@ def _numbers(obs):
     return values + list(obs.sensors.values())
 
 
-# the theory facts of the brief
+# facts of the theory
 
 
 def test_a_tighter_bound_absorbs_a_looser_one():

@@ -1,4 +1,4 @@
-"""Noisy and changing worlds (issue 8): the world variants, the changes at run time, the scenarios."""
+"""Noisy and changing worlds: the world variants, the changes at run time, the scenarios."""
 
 import dataclasses
 import math

@@ -1,4 +1,4 @@
-"""Baselines for Surprise-Based Learning on the Gymnasium box world (issue #7).
+"""Baselines for Surprise-Based Learning on the Gymnasium box world.
 
 Users choose SBL over reinforcement learning because it needs few actions and
 transfers to new goals without relearning; these modules measure it side by

@@ -1,4 +1,4 @@
-"""The whole performance suite: every figure of issue #7 in one flat mapping, with the machine.
+"""The whole performance suite: every performance figure in one flat mapping, with the machine.
 
 :func:`run_suite` measures, in this order: the large models (:mod:`.rooms`),
 the engine's cycle and rule selection, the planner, the model files and
@@ -119,7 +119,7 @@ FULL = Sizes(
     frames=300,
     seeds=(0, 1, 2),
 )
-"""``sbl bench``: everything of issue #7, a few minutes."""
+"""``sbl bench``: every figure at full size, a few minutes."""
 
 QUICK = Sizes(
     name="quick",
@@ -150,7 +150,7 @@ TARGETS: dict[str, float] = {
     "learning_ms_per_action": PAPER_MS_PER_ACTION,
     "learning_cpu_ms_per_action": PAPER_MS_PER_ACTION,
 }
-"""The targets of the earlier issues and the paper: each figure must stay below its limit.
+"""The figures' limits, the paper's time per action among them: each figure must stay below its limit.
 
 The robot's targets are set on both its wall-clock and its processor time:
 on a machine busy with other work the first can miss while the second meets.

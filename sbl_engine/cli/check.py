@@ -18,7 +18,7 @@ directory, an unknown extension or binary junk count as problems too), 2 on a
 usage error. This output is a stable contract: scripts read it.
 
 Each model that loads is then given to every function in :data:`CHECKERS`,
-which later issues extend (proving that each complementary pair is
+which may be extended (proving that each complementary pair is
 complementary, for one). World files are read by
 :func:`sbl_engine.robot.worldfile.world_from_located`, imported only when a
 world file is met, so checking models never loads the simulator (pymunk, OpenCV).

@@ -90,9 +90,9 @@ REACH_BY_PLAN = True
 DEFAULT_SEED = 0
 """The start pose's seed. Any seed may be given; the settings are not tuned to this one.
 
-Measured with these settings (session 5, the runs of ``docs/experiments.md``'s end-to-end target,
-cut at the demo's budget): of seeds 0-9, 8 reach the goal by plan within 200 actions (0 at 63, 1, 2, 3,
-5, 6, 7, 9), 1 later (8, at 204) and 1 not within 400 (4). Within session 4's budget of 120 actions 5
+Measured with these settings (the end-to-end goal runs of ``docs/experiments.md``, cut at the demo's
+budget): of seeds 0-9, 8 reach the goal by plan within 200 actions (0 at 63, 1, 2, 3,
+5, 6, 7, 9), 1 later (8, at 204) and 1 not within 400 (4). Within a budget of 120 actions 5
 would (0, 3, 5, 6, 9).
 """
 

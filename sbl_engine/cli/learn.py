@@ -42,8 +42,8 @@ would have ended without stopping. ``--branching`` turns on probabilistic rules
 ``--combinations N`` lets the planner's forecast of an action take up to N ways its rules' disjunctions
 may come true (1, the robot's default: as they last came true). ``--support SHARE`` is the least share
 of the remembered instances, where an abstract rule's conditions held, that saw its transition, for the
-planner to hope for it (0, the default: every abstract rule, as the paper's planner; measured at 0.5 in
-session 19 and not made the default, ``docs/algorithm.md``). ``--budget N`` bounds each plan search at N
+planner to hope for it (0, the default: every abstract rule, as the paper's planner; measured at 0.5 and
+not the default, ``docs/algorithm.md``). ``--budget N`` bounds each plan search at N
 expanded nodes (600, the default). ``--size-steps learned`` counts a size's distance from the goal scene's,
 in the planner's estimate, in the steps the remembered instances saw one action make at about that size
 (``fixed``, the default: steps of 25 %).

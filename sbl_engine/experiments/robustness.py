@@ -1,4 +1,4 @@
-"""Noisy and changing worlds: does the robot still reach its goal by plan? (issue 8)
+"""Noisy and changing worlds: does the robot still reach its goal by plan?
 
 The paper claims its robot learned "even under these conditions" (toggled
 actions, an inverted image, section VII.A) and that changing lighting did not
@@ -64,7 +64,7 @@ WINDOW = 30
 
 LEARNING_ACTIONS = 400
 """The budget of the learning phase: the goal is assigned after 60, so 340 actions are left to reach it,
-as in issue 6's end-to-end target, whose command the ``baseline`` scenario is."""
+as in the end-to-end goal run, whose command the ``baseline`` scenario is."""
 
 RECOVERY_ACTIONS = 340
 """The budget after learning, from the change to the next goal: the 340 actions the learning phase has
@@ -267,8 +267,8 @@ def run_scenario(
         which: the scenario.
         seed: seeds the start pose, every noise stream and the agent.
         unchanged: leave the events out (the control run), keeping the schedule.
-        agent: more keyword arguments for the :class:`~sbl_engine.learner.Agent` (issue 9's
-            switches, e.g. :func:`~.run.reliability_settings`); none by default.
+        agent: more keyword arguments for the :class:`~sbl_engine.learner.Agent` (the success-rate
+            and forgetting switches, e.g. :func:`~.run.reliability_settings`); none by default.
         on_event: called with every event of the agent, as it happens.
 
     Returns:

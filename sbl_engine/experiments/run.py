@@ -355,8 +355,8 @@ def run_learning(
         feature_abstraction: the agent instantiates its feature schemas for features an action's
             rules do not name yet (``Agent(feature_abstraction=True)``, :mod:`sbl_engine.learner.transfer`).
         success_rates: count rules' trials and successes and plan preferring reliable rules
-            (issue 9; the planner's ``reliability_cost`` is :data:`~sbl_engine.learner.forgetting.RELIABILITY_COST`).
-        forgetting: forget unreliable rules (issue 9, :class:`~sbl_engine.learner.Forgetting`).
+            (the planner's ``reliability_cost`` is :data:`~sbl_engine.learner.forgetting.RELIABILITY_COST`).
+        forgetting: forget unreliable rules (:class:`~sbl_engine.learner.Forgetting`).
             Neither is saved with the model: a continued run must be given the same switches.
         reach_by_plan: the goal is reached only by a plan (``Agent(reach_by_plan=True)``): seen by
             chance, it stays the goal, and the run goes on until a plan reaches it or the actions
@@ -375,13 +375,13 @@ def run_learning(
             robot's default, ``docs/algorithm.md``, *A detour ends at a plan with the goal in view*). A continued
             run must be given the same.
         approach: at a search that finds no plan, exploration takes the first step of the way to the forecast
-            the search estimated nearest the goal (``Agent(approach=...)``): ``"in-view"`` (default, the robot's
-            since session 27), the nearest that keeps every feature of the goal scene in view; ``"any"``, any such
-            forecast (measured in session 26 and not kept); ``"off"``, drawn, as the paper's robot
+            the search estimated nearest the goal (``Agent(approach=...)``): ``"in-view"`` (default, the robot's),
+            the nearest that keeps every feature of the goal scene in view; ``"any"``, any such
+            forecast (measured and not the default); ``"off"``, drawn, as the paper's robot
             (``docs/algorithm.md``, *No plan, the first step towards the nearest forecast in view*). A continued
             run must be given the same.
         step_check: how a plan step is judged to have come out as expected (``Agent(step_check=...)``):
-            ``"rules"`` (default, the robot's since session 31), when none of the prediction rules it relied on
+            ``"rules"`` (default, the robot's), when none of the prediction rules it relied on
             was surprised, or, for a step that hoped for an abstract rule, when its outcome matches its
             forecast; ``"forecast"``, only when its outcome matches its forecast (``docs/algorithm.md``, *A step
             judged by its rules*). A continued run must be given the same.
@@ -448,7 +448,7 @@ def run_learning(
 def reliability_settings(
     success_rates: bool, forgetting: Forgetting | None, planner: PlannerSettings = ROBOT_PLANNER
 ) -> dict[str, object]:
-    """The agent's keyword arguments for issue 9's switches, with ``planner`` (given a
+    """The agent's keyword arguments for the success-rate and forgetting switches, with ``planner`` (given a
     ``reliability_cost`` when success rates are on); only the planner when both are off."""
     settings: dict[str, object] = {"planner": planner}
     if success_rates:

@@ -10,7 +10,7 @@
 * :mod:`.branching` — probabilistic rules where no reason explains a surprise (VIII);
 * :mod:`.priority` — learning creation's operator priority (VIII, optional);
 * :mod:`.transfer` — feature abstraction: schema rules tried on a new feature (VIII, optional);
-* :mod:`.forgetting` — success rates and forgetting (issue 9, beyond the paper);
+* :mod:`.forgetting` — success rates and forgetting (beyond the paper);
 * :mod:`.cycle` — one learning cycle (lines 14, 18-31 of Algorithm 1);
 * :mod:`.acting` — action selection: exploration, the plan, an operator;
 * :mod:`.effects` — actions' effects learned from experience, and exploration by alike effects;

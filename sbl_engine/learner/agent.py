@@ -155,8 +155,8 @@ class Agent:
             experienced) the rules of that action's feature schemas — rules the same up to a renaming
             of the feature, over two or more features (:mod:`sbl_rules.roles`) — that hold on the
             instance, as if learned (:mod:`.transfer`). Off by default (the paper's learner).
-        success_rates: count every rule's trials and successes, saved in the model (issue 9,
-            :mod:`.forgetting`); abstract rules count the plan steps that relied on them. The
+        success_rates: count every rule's trials and successes, saved in the model
+            (:mod:`.forgetting`); abstract rules count the plan steps that relied on them. The
             planner prefers reliable rules when its settings give a ``reliability_cost``.
             Off (default), models are saved exactly as the paper's learner saves them.
         forgetting: forget a rule whose success rate falls below the threshold after enough
@@ -184,8 +184,8 @@ class Agent:
             plan is a sequence of rules, each one's predictions meeting the next one's conditions; the
             forecast's magnitudes and the features no rule predicts are the planner's extrapolation). A step
             that relied on an abstract rule is judged by its forecast either way: nothing validates it.
-            The simulated robot's runs (:func:`~sbl_engine.experiments.run_learning`) take ``"rules"`` since
-            session 31 (``docs/algorithm.md``, *A step judged by its rules*). Not saved: give it again to
+            The simulated robot's runs (:func:`~sbl_engine.experiments.run_learning`) take ``"rules"``
+            (``docs/algorithm.md``, *A step judged by its rules*). Not saved: give it again to
             :meth:`resume`.
 
     Raises:

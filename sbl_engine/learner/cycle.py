@@ -89,7 +89,7 @@ class Learner:
             creation orders ``priority`` by them (:mod:`.priority`), else it uses ``priority`` as given.
         feature_abstraction: after each cycle, give a feature no rule of the action names yet the
             rules of the action's feature schemas that hold on the instance (:mod:`.transfer`).
-        counting: count each rule's trials and successes (issue 9's success rates,
+        counting: count each rule's trials and successes (its success rate,
             :mod:`.forgetting`); off, rules are saved exactly as the paper's learner saves them.
         forgetting: forget rules whose success rate falls below its threshold (counting them
             whatever ``counting`` says); ``None`` keeps every rule, as the paper does.

@@ -6,7 +6,7 @@ label equally often (line 11 of Algorithm 1). With the paper's set A that is
 two drives and four turns in place, so two exploratory actions in three turn
 the robot where it stands. While a goal stands, exploration is what carries
 the robot to a place from which a plan reaches the goal, and turning in place
-does not; the runs of issue 6's target that fail are those that stay far from
+does not; the end-to-end goal runs that fail are those that stay far from
 the goal while they explore (``docs/algorithm.md``, *Acting*).
 
 So, while a goal stands, the agent draws each *group of actions with alike

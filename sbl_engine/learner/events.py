@@ -145,7 +145,7 @@ class RuleAbstracted:
 
 @dataclass(frozen=True, slots=True)
 class RuleForgotten:
-    """``rule``'s success rate fell below the forgetting threshold: it was removed (issue 9).
+    """``rule``'s success rate fell below the forgetting threshold: it was removed.
 
     ``repaired`` is its complement made an unsplit rule (``None`` when it had
     none); ``abstract`` are the ids of the abstract rules removed with it.

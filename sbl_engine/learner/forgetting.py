@@ -1,4 +1,4 @@
-"""Success rates and forgetting (issue 9, beyond the paper's section VIII).
+"""Success rates and forgetting (beyond the paper's section VIII).
 
 The paper's rules are kept forever: a rule is split or refined on each
 surprise, never dropped, so after the world changes a model can carry rules

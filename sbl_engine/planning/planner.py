@@ -32,7 +32,7 @@ of its action on which its conditions held (:func:`supported`; measured on the
 robot and not made its default, ``docs/algorithm.md``, *Hopes the robot's memory
 supports*).
 
-With success rates on (issue 9), a step also pays ``reliability_cost`` times
+With success rates on, a step also pays ``reliability_cost`` times
 the doubt of the rules it relies on (``1 - reliability``), so that of two
 plans of one length the one on rules that held more often comes first.
 
@@ -119,7 +119,7 @@ class PlannerSettings:
             of the action in which it looked most like it does in the state (the nearest
             instance where none saw it, or where a prediction about it did not hold).
         reliability_cost: what a step pays for each rule it relies on, times the rule's doubt
-            ``1 - reliability`` (its Laplace-smoothed failure rate, issue 9's success rates); 0
+            ``1 - reliability`` (its Laplace-smoothed failure rate, from the rule's success rate); 0
             (default) plans as the paper does, every rule trusted alike.
         combinations: the most ways the matching prediction rules of one action are taken to come
             true together (the preferred first: each rule's way that held on its last success);

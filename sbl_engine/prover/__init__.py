@@ -10,7 +10,7 @@ negated property unsatisfiable) or a counterexample that the evaluator of
   ``implies``, ``disjoint``, ``partitions``;
 * :mod:`~sbl_engine.prover.theorems`: the identities of rule splitting,
   refinement and abstraction on concrete rules, and model checking;
-* :mod:`~sbl_engine.prover.forgetting`: the identity of forgetting a rule (issue 9).
+* :mod:`~sbl_engine.prover.forgetting`: the identity of forgetting a rule.
 
 ``docs/semantics.md`` states what is decided and how.
 

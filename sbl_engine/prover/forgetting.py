@@ -1,4 +1,4 @@
-"""The identity of forgetting (issue 9): a forgotten rule's complement, repaired, is sound.
+"""The identity of forgetting: a forgotten rule's complement, repaired, is sound.
 
 Forgetting rule ``R`` of a pair ``R = C1 ∧ D → A → PR``, ``K = C1 ∧ ¬D → A →
 PK`` leaves ``K`` alone; it is repaired into ``K' = C1 → A → PK``

@@ -24,7 +24,7 @@ Header directives are optional, each at most once, anywhere in the file; a
 missing one takes the :class:`~sbl_rules.model.WorldModel` default. A rule
 without a label takes its 1-based position among the file's rule lines as
 its id, or the next integer no other rule uses. ``@record ID TRIALS
-SUCCESSES`` gives a rule's success record (issue 9's success rates), written
+SUCCESSES`` gives a rule's success record (its trials and successes), written
 only for rules whose learner counted. ``@learner`` carries the
 saved state of the learner that made the model, as the canonical one-line
 JSON of the ``learner`` section of a YAML or JSON file
