@@ -6,10 +6,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.convergence import floor, life, main, qualitative, report, verdict  # noqa: E402
-from sbl_engine.learner.surprise import EXACT  # noqa: E402
-from sbl_rules import Observation  # noqa: E402
-from sbl_rules.ops import Op  # noqa: E402
+from benchmarks.convergence import floor, life, main, qualitative, report, verdict
+from sbl_engine.learner.surprise import EXACT
+from sbl_rules import Observation
+from sbl_rules.ops import Op
 
 NEAR = Observation({"RedWall": (7200, 160, 70)})
 FAR = Observation({"RedWall": (3600, 160, 70), "WhiteFloor": (3000, 160, 200)})
