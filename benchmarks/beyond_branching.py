@@ -1,7 +1,8 @@
 """Probabilistic branching against the paper's learner: set G (vision only) and set A.
 
+The switch belongs to the paper's reasons, so every run here takes ``reasons="first"``.
 For each set, each seed ``0 .. N-1`` and the switch off and on
-(``run_learning(..., branching=Branching())``), one run of the sweep's trial
+(``run_learning(..., branching=Branching(), reasons="first")``), one run of the sweep's trial
 (:func:`~sbl_engine.experiments.sweep.schedule`: the seed's corner scene,
 assigned after 60 or 200 actions, at most 400 actions, the run stopping at
 the goal), without reruns: a goal reached by chance is counted as such. Then,
@@ -63,6 +64,7 @@ def run_one(task: Task) -> dict[str, Any]:
         goal_after=trial.goal_after if with_goal else 0,
         on_event=lambda event: events.update([type(event).__name__]),
         branching=Branching() if on else None,
+        reasons="first",
     )
     rules = result.agent.rules
     return {
@@ -94,7 +96,7 @@ def symbolic_table(actions: int = 600) -> str:
     for headings, action_set in ((4, "4"), (8, "6")):
         for on in (False, True):
             world = SymbolicWorld(headings=headings, action_set=action_set, pose=(1, 2, 0))
-            agent = Agent(world, seed=11, verify=True, branching=Branching() if on else None)
+            agent = Agent(world, seed=11, verify=True, branching=Branching() if on else None, reasons="first")
             events: Counter[str] = Counter()
             agent.subscribe(lambda event, seen=events: seen.update([type(event).__name__]))
             counters = agent.run(actions)
@@ -123,7 +125,7 @@ def symbolic_goals_table(seeds: int) -> str:
         goals = by_plan = reached = steps = 0
         for seed in range(seeds):
             world = SymbolicWorld(pose=(2, 3, 0))
-            agent = Agent(world, seed=seed, branching=Branching() if on else None)
+            agent = Agent(world, seed=seed, branching=Branching() if on else None, reasons="first")
             agent.run(400)
             for start in SYMBOLIC_STARTS:
                 for goal in SYMBOLIC_GOALS:

@@ -1,5 +1,6 @@
 """Success rates and forgetting, measured against the paper's configuration.
 
+The switches were made for the paper's reasons, so every run here takes ``reasons="first"``.
 Three parts, each over seeds ``0 .. N-1`` and the same seeds for every variant:
 
 * ``symbolic``: the symbolic box (:mod:`sbl_engine.symbolic_world`) whose
@@ -107,7 +108,7 @@ class _Tally:
 def symbolic_run(variant: str, seed: int, learning: int = 200, after: int = 300) -> dict[str, Any]:
     """One symbolic life: goals from action 100, the actions rewired at ``learning``, ``after`` more."""
     world = Rewired(SymbolicWorld())
-    agent = Agent(world, seed=seed, **VARIANTS[variant])
+    agent = Agent(world, seed=seed, reasons="first", **VARIANTS[variant])
     tally = _Tally()
     agent.subscribe(tally)
     turn = 0
@@ -139,7 +140,7 @@ def robot_run(scenario: str, variant: str, seed: int) -> dict[str, Any]:
     """One changing-world scenario on the robot, with its surprise recovery."""
     tally = _Tally()
     start = time.perf_counter()
-    result = run_scenario(scenario, seed, agent=VARIANTS[variant], on_event=tally)
+    result = run_scenario(scenario, seed, agent={**VARIANTS[variant], "reasons": "first"}, on_event=tally)
     change = result["change_at"]
     goal, next_goal = result["goal"] or {}, result["next_goal"] or {}
     return {
@@ -172,6 +173,7 @@ def plain_run(preset: str, variant: str, seed: int, max_actions: int = 400) -> d
         on_event=tally,
         success_rates=bool(settings.get("success_rates")),
         forgetting=settings.get("forgetting"),
+        reasons="first",
     )
     return {
         "preset": preset,
