@@ -102,7 +102,7 @@ def test_the_robots_significance_is_one_rounding_step_of_position():
 
 
 def test_a_world_may_declare_larger_differences_the_learner_does_not_notice():
-    declared = Path(__file__).resolve().parent.parent / "docs" / "results" / "session24_box-noticed.yaml"
+    declared = Path(__file__).resolve().parent.parent / "docs" / "results" / "box-noticed.yaml"
     noticed = robot_significance(environment_for(str(declared), PRESETS["A"], seed=0))
     assert not noticed.noticeable("x", 150, 158, False) and noticed.noticeable("x", 150, 159, False)
     assert not noticed.noticeable("size", 1000, 1050, False) and noticed.noticeable("size", 1000, 1060, False)
