@@ -9,7 +9,7 @@ budget) with the chance sightings before it in brackets, in rows of ten seeds, e
 by plan, and two readings of "any 10": the worst row, and the worst ten consecutive seeds. Each
 run also records how far the robot was from the goal scene's pose when the goal was given
 (``distance_at_goal``, inches), and the report counts the runs by plan in bands of that distance:
-what limits the target is crossing the box (``docs/experiments.md``, *The end-to-end target*).
+what limits the target is crossing the box (``docs/experiments.md``, *The end-to-end goal run*).
 
 Usage::
 
