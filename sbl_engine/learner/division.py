@@ -44,6 +44,7 @@ from sbl_rules import And, Clause, Condition, Observation, Or, Prediction, Rule
 from sbl_rules.ops import Op
 from sbl_rules.walkers import negate
 
+from .evidence import Experience
 from .surprise import EXACT, Significance, extended_priority, feature_order
 from .validation import predictions_hold, validate
 
@@ -55,6 +56,7 @@ __all__ = [
     "common_outcome",
     "dividing_clause",
     "outcomes",
+    "remembered",
 ]
 
 MAX_ATOMS = 6
@@ -95,6 +97,18 @@ class _Literal:
     atom: Condition
     truth: int
     rank: int
+
+
+def remembered(
+    conditions: Clause,
+    rules: Sequence[Rule],
+    experience: Experience,
+    instance: tuple[Observation, Observation],
+) -> list[tuple[Observation, Observation]]:
+    """The evidence of a region: the last successes of ``rules``, the remembered instances of their
+    action on which ``conditions`` held, and the surprising ``instance``."""
+    past = [(r.before_past, r.after_past) for r in rules if r.before_past is not None and r.after_past is not None]
+    return [*past, *experience.region(conditions, rules[0].action), instance]
 
 
 def outcomes(

@@ -26,7 +26,7 @@ from sbl_rules import And, Clause, ModelError, Observation, Rule
 from sbl_rules.ops import Op
 from sbl_rules.walkers import conjuncts
 
-from .division import Inseparable, dividing_clause, outcomes
+from .division import Inseparable, dividing_clause, outcomes, remembered
 from .evidence import Experience
 from .surprise import EXACT, Significance, reason
 
@@ -69,12 +69,7 @@ def refine_on_surprise(
     except ModelError:
         return None
     if experience is not None:
-        past = [
-            (r.before_past, r.after_past)
-            for r in (failed, complement)
-            if r.before_past is not None and r.after_past is not None
-        ]
-        instances = [*past, *experience.region(c1, failed.action), (before, after)]
+        instances = remembered(c1, (failed, complement), experience, (before, after))
         labels = outcomes(failed, c1, instances, significance)
         division = dividing_clause([(b, held) for b, _, held in labels], priority)
         if division is None:

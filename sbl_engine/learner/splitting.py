@@ -25,7 +25,7 @@ from sbl_engine.logic import split
 from sbl_rules import And, Clause, Condition, Observation, Rule
 from sbl_rules.ops import Op
 
-from .division import Inseparable, common_outcome, dividing_clause, outcomes
+from .division import Inseparable, common_outcome, dividing_clause, outcomes, remembered
 from .evidence import Experience
 from .surprise import EXACT, Significance, outcome, reason
 
@@ -94,7 +94,7 @@ def _consistent_split(
     significance: Significance,
     experience: Experience,
 ) -> SplitResult | Inseparable | None:
-    instances = [*_last_success(rule), *experience.region(rule.conditions, rule.action), (before, after)]
+    instances = remembered(rule.conditions, (rule,), experience, (before, after))
     labels = outcomes(rule, rule.conditions, instances, significance)
     division = dividing_clause([(b, held) for b, _, held in labels], priority)
     if division is None:
@@ -106,9 +106,3 @@ def _consistent_split(
     p2 = common_outcome(c2, rule, failures, priority, significance)
     first, second = split(rule, c2, p2, complement_id, (before, after))
     return SplitResult(first, second, c2, p2)
-
-
-def _last_success(rule: Rule) -> list[tuple[Observation, Observation]]:
-    if rule.before_past is None or rule.after_past is None:
-        return []
-    return [(rule.before_past, rule.after_past)]
