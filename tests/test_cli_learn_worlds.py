@@ -53,3 +53,9 @@ def test_a_grid_world_refuses_the_robots_options_with_one_line(capsys):
     assert main(["learn", "--world", "grid", "--goal-scene", "red-blue"]) != 0
     err = capsys.readouterr().err
     assert "--world grid takes" in err and "Traceback" not in err
+
+
+def test_an_unknown_world_is_refused_naming_the_robot_s_and_the_symbolic_worlds(capsys):
+    assert main(["learn", "--world", "nowhere"]) == 2
+    err = capsys.readouterr().err
+    assert "box-quiet" in err and "grid-observed" in err and "Traceback" not in err

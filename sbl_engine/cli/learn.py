@@ -59,7 +59,7 @@ import argparse
 import contextlib
 import json
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from typing import TYPE_CHECKING
 
 from sbl_rules import SblError
@@ -210,6 +210,17 @@ def _learn_symbolic(args: argparse.Namespace, trace: Callable[[Event], None] | N
     return 0
 
 
+def _check_world(world: str, symbolic: Iterable[str]) -> None:
+    """A world that is neither a robot's world nor a symbolic one is refused, naming both kinds."""
+    from sbl_engine.robot.errors import RobotError
+    from sbl_engine.robot.worldfile import find_world
+
+    try:
+        find_world(world)
+    except RobotError as error:
+        raise SblError(f"{error}; symbolic: {', '.join(symbolic)}") from None
+
+
 def _learn(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> int:
     from sbl_engine.experiments.checkpoint import DEFAULT_EVERY, EXIT_STATUS, Checkpointer
     from sbl_engine.experiments.run import run_learning
@@ -218,6 +229,7 @@ def _learn(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> i
 
     if args.world in GRID_WORLDS:
         return _learn_symbolic(args, trace)
+    _check_world(args.world, GRID_WORLDS)
 
     if args.checkpoint_every is not None and args.out is None:
         raise SblError("sbl learn: --checkpoint-every needs --out")
