@@ -59,3 +59,10 @@ def test_an_unknown_world_is_refused_naming_the_robot_s_and_the_symbolic_worlds(
     assert main(["learn", "--world", "nowhere"]) == 2
     err = capsys.readouterr().err
     assert "box-quiet" in err and "grid-observed" in err and "Traceback" not in err
+
+
+def test_a_trace_into_a_missing_folder_is_refused_naming_the_trace(tmp_path, capsys):
+    missing = tmp_path / "nowhere" / "trace.jsonl"
+    assert main(["learn", "--world", "grid", "--max-actions", "5", "--trace", str(missing)]) != 0
+    err = capsys.readouterr().err
+    assert str(missing) in err and ".partial" not in err and "Traceback" not in err

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import errno
 import json
 import os
 from collections.abc import Iterator, Mapping
@@ -166,8 +167,13 @@ def trace_file(path: str | os.PathLike[str]) -> Iterator[TraceWriter]:
 
     The events go to a hidden file beside ``path``, renamed into place when the ``with`` block
     ends; if it raises, the partial file is removed and an earlier trace at ``path`` is kept.
+
+    Raises:
+        FileNotFoundError: the folder of ``path`` does not exist (named by ``path``).
     """
     target = Path(path)
+    if not target.parent.is_dir():
+        raise FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT), str(target))
     partial = target.with_name(f".{target.name}.partial")
     try:
         with TraceWriter(partial) as writer:
