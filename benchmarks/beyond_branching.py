@@ -1,11 +1,12 @@
 """Probabilistic branching against the paper's learner: set G (vision only) and set A.
 
-The switch belongs to the paper's reasons, so every run here takes ``reasons="first"``.
+The switch belongs to the paper's reasons, so every run here takes ``learner.reasons: first``.
 For each set, each seed ``0 .. N-1`` and the switch off and on
-(``run_learning(..., branching=Branching(), reasons="first")``), one run of the sweep's trial
+(``run_learning(..., settings=robot_settings(on))``), one run of the sweep's trial
 (:func:`~sbl_engine.experiments.sweep.schedule`: the seed's corner scene,
 assigned after 60 or 200 actions, at most 400 actions, the run stopping at
-the goal), without reruns: a goal reached by chance is counted as such. Then,
+the goal when it is first seen, ``acting.until: seen``), without reruns: a goal
+reached by chance is counted as such. Then,
 for the same seeds, a learning-only run (no goal, all 400 actions), which
 compares how the learner settles without the planner in the way. Prints two
 Markdown tables.
@@ -41,12 +42,38 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from sbl_engine.experiments.run import run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor, schedule  # noqa: E402
-from sbl_engine.learner import Agent, Branching  # noqa: E402
+from sbl_engine.learner import Agent  # noqa: E402
 from sbl_engine.prover.theorems import check_model  # noqa: E402
+from sbl_engine.settings import Settings  # noqa: E402
 from sbl_engine.symbolic_world import SymbolicWorld  # noqa: E402
 
 Task = tuple[str, int, bool, bool, int]
 """A set's letter, a seed, branching on, with a goal, the budget of actions."""
+
+SYMBOLIC_AGENT: dict[str, Any] = {
+    "explore_by": "action",
+    "approach": "off",
+    "step_check": "forecast",
+    "until": "seen",
+    "magnitudes": "last",
+    "combinations": 4,
+}
+"""How the agent acts and plans in the symbolic box: as the paper's robot, every action drawn alike, no step
+towards the nearest forecast after a search that finds no plan, a plan step judged by its forecast, a goal
+reached when first seen, and forecasts that take each rule's last success, in up to four combinations of an
+action's rules."""
+
+
+def robot_settings(on: bool) -> Settings:
+    """The robot's settings with the paper's reasons, branching ``on`` or off, and a goal reached when first
+    seen (the sweep's trial)."""
+    return Settings.of(reasons="first", branching=on, until="seen")
+
+
+def symbolic_settings(on: bool, verify: bool = False) -> Settings:
+    """The symbolic box's settings (:data:`SYMBOLIC_AGENT`) with the paper's reasons, branching ``on`` or off,
+    every construction proved with ``verify``."""
+    return Settings.of(reasons="first", branching=on, verify=verify, **SYMBOLIC_AGENT)
 
 
 def run_one(task: Task) -> dict[str, Any]:
@@ -63,8 +90,7 @@ def run_one(task: Task) -> dict[str, Any]:
         goal=trial.goal if with_goal else None,
         goal_after=trial.goal_after if with_goal else 0,
         on_event=lambda event: events.update([type(event).__name__]),
-        branching=Branching() if on else None,
-        reasons="first",
+        settings=robot_settings(on),
     )
     rules = result.agent.rules
     return {
@@ -87,7 +113,7 @@ def run_one(task: Task) -> dict[str, Any]:
 
 
 def symbolic_table(actions: int = 600) -> str:
-    """The symbolic box (deterministic, no noise), every construction proved (``verify=True``)."""
+    """The symbolic box (deterministic, no noise), every construction proved (``learner.verify``)."""
     lines = [
         "| Symbolic box | Branching | Surprises | Rules | Unexplained | Branchings | Probabilistic rules "
         "| Failed proofs |",
@@ -96,7 +122,7 @@ def symbolic_table(actions: int = 600) -> str:
     for headings, action_set in ((4, "4"), (8, "6")):
         for on in (False, True):
             world = SymbolicWorld(headings=headings, action_set=action_set, pose=(1, 2, 0))
-            agent = Agent(world, seed=11, verify=True, branching=Branching() if on else None, reasons="first")
+            agent = Agent(world, seed=11, settings=symbolic_settings(on, verify=True))
             events: Counter[str] = Counter()
             agent.subscribe(lambda event, seen=events: seen.update([type(event).__name__]))
             counters = agent.run(actions)
@@ -125,7 +151,7 @@ def symbolic_goals_table(seeds: int) -> str:
         goals = by_plan = reached = steps = 0
         for seed in range(seeds):
             world = SymbolicWorld(pose=(2, 3, 0))
-            agent = Agent(world, seed=seed, branching=Branching() if on else None, reasons="first")
+            agent = Agent(world, seed=seed, settings=symbolic_settings(on))
             agent.run(400)
             for start in SYMBOLIC_STARTS:
                 for goal in SYMBOLIC_GOALS:
@@ -229,7 +255,7 @@ def main(argv: list[str] | None = None) -> int:
         )
         print(goal_table(goals))
     if args.symbolic:
-        print("\nThe symbolic box, seed 11, 600 actions, verify=True.\n")
+        print("\nThe symbolic box, seed 11, 600 actions, learner.verify on.\n")
         print(symbolic_table())
         print(f"\nThe symbolic box's goal scenes, {args.seeds} seeds, 400 actions of learning first.\n")
         print(symbolic_goals_table(args.seeds))

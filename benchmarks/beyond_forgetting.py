@@ -1,6 +1,6 @@
 """Success rates and forgetting, measured against the paper's configuration.
 
-The switches were made for the paper's reasons, so every run here takes ``reasons="first"``.
+The switches were made for the paper's reasons, so every run here takes ``learner.reasons: first``.
 Three parts, each over seeds ``0 .. N-1`` and the same seeds for every variant:
 
 * ``symbolic``: the symbolic box (:mod:`sbl_engine.symbolic_world`) whose
@@ -13,10 +13,12 @@ Three parts, each over seeds ``0 .. N-1`` and the same seeds for every variant:
 * ``plain``: set A and set B on the robot for 400 actions without a goal
   (surprises, rules); the goal rate of set A is the robot scenarios' first phase.
 
-The variants: ``paper`` (both switches off), ``rates`` (success rates and the
-planner's preference), ``forget`` (forgetting with its default settings, no
-preference) and ``rates+forget``. The robot parts run :data:`ROBOT_VARIANTS`
-only (a robot run with a goal takes a minute or more).
+The variants (:data:`VARIANTS`): ``paper`` (both switches off), ``rates`` (success
+rates and the planner's preference), ``forget`` (forgetting with its default
+settings, no preference) and ``rates+forget``. The robot parts run
+:data:`ROBOT_VARIANTS` only (a robot run with a goal takes a minute or more), and
+act as the robot does; the symbolic lives act as the paper's robot
+(:data:`SYMBOLIC_ACTING`).
 
 *Surprise recovery* is the number of actions after the change until the
 surprises of the last :data:`WINDOW` actions are no more than those of the
@@ -50,21 +52,28 @@ from typing import Any  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from sbl_engine.experiments.robustness import run_scenario  # noqa: E402
-from sbl_engine.experiments.run import reliability_settings, run_learning  # noqa: E402
-from sbl_engine.learner import Agent, Forgetting, GoalReached, RuleForgotten, Surprise  # noqa: E402
+from sbl_engine.experiments.run import run_learning  # noqa: E402
+from sbl_engine.learner import Agent, GoalReached, RuleForgotten, Surprise  # noqa: E402
 from sbl_engine.planning.goals import GoalScene  # noqa: E402
+from sbl_engine.settings import Settings  # noqa: E402
 from sbl_engine.symbolic_world import Rewired, SymbolicWorld  # noqa: E402
 
 WINDOW = 30
 """Actions either side of a change whose surprises are compared."""
 
-VARIANTS: dict[str, dict[str, Any]] = {
-    "paper": reliability_settings(False, None),
-    "rates": reliability_settings(True, None),
-    "forget": reliability_settings(False, Forgetting()),
-    "rates+forget": reliability_settings(True, Forgetting()),
+VARIANTS: dict[str, Settings] = {
+    "paper": Settings.of(reasons="first"),
+    "rates": Settings.of(reasons="first", success_rates=True),
+    "forget": Settings.of(reasons="first", forget=True),
+    "rates+forget": Settings.of(reasons="first", success_rates=True, forget=True),
 }
-"""The agent's keyword arguments of each variant."""
+"""The settings of each variant: the paper's reasons, and success rates (the planner's reliability cost with
+them) and forgetting (its default threshold and trials) on or off."""
+
+SYMBOLIC_ACTING: dict[str, Any] = {"explore_by": "action", "approach": "off", "step_check": "forecast", "until": "seen"}
+"""How the symbolic lives act while a goal stands, added to their variant's settings: as the paper's robot,
+every action drawn alike, no step towards the nearest forecast after a search that finds no plan, a plan step
+judged by its forecast, and a goal reached when first seen (the next goal is then given)."""
 
 ROBOT_VARIANTS = ("paper", "forget")
 """The variants run on the robot: without a goal the planner is not used, so ``rates`` is ``paper``
@@ -108,7 +117,7 @@ class _Tally:
 def symbolic_run(variant: str, seed: int, learning: int = 200, after: int = 300) -> dict[str, Any]:
     """One symbolic life: goals from action 100, the actions rewired at ``learning``, ``after`` more."""
     world = Rewired(SymbolicWorld())
-    agent = Agent(world, seed=seed, reasons="first", **VARIANTS[variant])
+    agent = Agent(world, seed=seed, settings=VARIANTS[variant].replace(**SYMBOLIC_ACTING))
     tally = _Tally()
     agent.subscribe(tally)
     turn = 0
@@ -140,7 +149,7 @@ def robot_run(scenario: str, variant: str, seed: int) -> dict[str, Any]:
     """One changing-world scenario on the robot, with its surprise recovery."""
     tally = _Tally()
     start = time.perf_counter()
-    result = run_scenario(scenario, seed, agent={**VARIANTS[variant], "reasons": "first"}, on_event=tally)
+    result = run_scenario(scenario, seed, settings=VARIANTS[variant], on_event=tally)
     change = result["change_at"]
     goal, next_goal = result["goal"] or {}, result["next_goal"] or {}
     return {
@@ -165,16 +174,7 @@ def robot_run(scenario: str, variant: str, seed: int) -> dict[str, Any]:
 def plain_run(preset: str, variant: str, seed: int, max_actions: int = 400) -> dict[str, Any]:
     """Set ``preset`` on the robot without a goal."""
     tally = _Tally()
-    settings = VARIANTS[variant]
-    result = run_learning(
-        preset=preset,
-        seed=seed,
-        max_actions=max_actions,
-        on_event=tally,
-        success_rates=bool(settings.get("success_rates")),
-        forgetting=settings.get("forgetting"),
-        reasons="first",
-    )
+    result = run_learning(preset=preset, seed=seed, max_actions=max_actions, on_event=tally, settings=VARIANTS[variant])
     return {
         "preset": preset,
         "variant": variant,

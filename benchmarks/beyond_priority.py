@@ -1,14 +1,16 @@
 """Learned priority and feature abstraction: measured against the paper's configuration.
 
 Part ``priority``: sets B and C as given (the paper's good and bad operator
-order) and set C with the learned priority (``--learn-priority operator`` and
-``action``), seeds ``0 .. N-1``, each as a run without a goal (``--max-actions``,
-default 200: surprises and rules over actions are the clearest signal) and as
-the end-to-end goal run (``--goal-scene red-blue --goal-after 60 --max-actions 400``).
+order) and set C with the learned priority (``beyond.priority_learning``
+``operator`` and ``action``), seeds ``0 .. N-1``, each as a run without a goal
+(``--max-actions``, default 200: surprises and rules over actions are the
+clearest signal) and with the end-to-end goal run's goal (``--goal-scene red-blue
+--goal-after 60 --max-actions 400``), the run ending when the goal is first seen,
+by plan or not (``acting.until: seen``, the paper's trial).
 
 Part ``features``: for learned models of sets A and B (400 actions, no goal),
 how many rules the feature schemas of :mod:`sbl_engine.learner.schemas` stand
-for and how many they save; and the learner with ``feature_abstraction`` on
+for and how many they save; and the learner with ``beyond.feature_abstraction`` on
 against off (actions, surprises, rules).
 
 Usage::
@@ -36,6 +38,7 @@ from typing import Any  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from sbl_engine.experiments.run import run_learning  # noqa: E402
+from sbl_engine.settings import Settings  # noqa: E402
 
 CONFIGS = (("B", None), ("C", None), ("C", "operator"), ("C", "action"))
 """(preset, priority learning) of the priority part."""
@@ -54,11 +57,13 @@ GOAL_CONFIGS = (("B", None), ("C", None), ("C", "action"))
 
 
 def one_run(preset: str, learning: str | None, seed: int, goal: bool, actions: int = 200) -> dict[str, Any]:
-    """One run's figures; with ``goal``, the end-to-end goal assignment (red-blue after 60, at most 400 actions)."""
+    """One run's figures; with ``goal``, the end-to-end goal assignment (red-blue after 60, at most 400 actions),
+    the run ending at the goal's first sighting."""
     start = time.perf_counter()
     arguments: dict[str, Any] = {"goal": "red-blue", "goal_after": 60, "max_actions": 400} if goal else {}
     arguments.setdefault("max_actions", actions)
-    result = run_learning(preset=preset, seed=seed, priority_learning=learning, **arguments)
+    settings = Settings.of(priority_learning=learning, until="seen")
+    result = run_learning(preset=preset, seed=seed, settings=settings, **arguments)
     row = {
         "preset": preset,
         "learning": learning or "off",
@@ -114,7 +119,8 @@ def feature_runs(seeds: int) -> list[dict[str, Any]]:
         for on in (False, True):
             for seed in range(seeds):
                 start = time.perf_counter()
-                result = run_learning(preset=preset, seed=seed, max_actions=400, feature_abstraction=on)
+                settings = Settings.of(feature_abstraction=on)
+                result = run_learning(preset=preset, seed=seed, max_actions=400, settings=settings)
                 rules = result.agent.rules
                 schemas = feature_schemas(rules)
                 prediction = [s for s in schemas if not s.abstract]

@@ -1,9 +1,9 @@
-"""How often the end-to-end target fails at one code: the rate, its exact bound, and what it says of "9 of any 10".
+"""How often the end-to-end goal run fails at one code: the rate, its exact bound, and what it says of "9 of any 10".
 
 "At least 9 of any 10 seeds" speaks of every ten seeds, which no finite run can check. What runs measure
 is the rate at which seeds fail, and the criterion fails wherever two failures fall in ten consecutive
 seeds, which a small rate makes rare but, over enough seeds, sure. This pools the reports of one code
-(``benchmarks/target.py --save``) and prints:
+(``benchmarks/goal_runs.py --save``) and prints:
 
 - the seeds, the runs by plan and the seeds that failed;
 - the failure rate and its exact (Clopper-Pearson) one-sided upper bound at the confidence asked (95 % by
@@ -16,10 +16,10 @@ Usage::
 
     python benchmarks/rate.py REPORT [REPORT ...] [--confidence 0.95] [--code VERSION] [--json]
 
-The reports must be of one target and one code: every report's target arguments and ``code_version`` must
-agree (a report that records no code has ``None``, and it pools only with
+The reports must be of one goal run and one code: every report's goal run arguments, its settings and its
+``code_version`` must agree (a report that records no code has ``None``, and it pools only with
 others that lack it, unless ``--code VERSION`` says which code wrote it), a seed may be in only one report,
-and a screened report (``--at-least``) is refused, since a stratum's rate is not the target's. A file that
+and a screened report (``--at-least``) is refused, since a stratum's rate is not the goal run's. A file that
 breaks this is named in a one-line error, and the process exits 2.
 """
 
@@ -36,8 +36,8 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.compare import ReportError, Side, load
-from benchmarks.target import ROW, WANTED, by_plan, windows
+from benchmarks.compare import ReportError, Side, load, shown
+from benchmarks.goal_runs import ROW, WANTED, by_plan, windows
 
 CONFIDENCE = 0.95
 """The default confidence of the upper bound."""
@@ -89,25 +89,29 @@ def short_of(rate: float, width: int = ROW, wanted: int = WANTED) -> float:
 
 
 def pooled(paths: Sequence[Path], code: str | None = None) -> Side:
-    """The runs of the reports at ``paths``, which must be of one target and one code, and unscreened.
+    """The runs of the reports at ``paths``, which must be of one goal run and one code, and unscreened.
 
     ``code``, when given, is the ``code_version`` of the reports that record none (older than the field),
     on the word of whoever gives it; a report that records another is still refused.
 
     Raises:
-        ReportError: as :func:`benchmarks.compare.load`, or a report screened, or of another target or code
-            than the first report's.
+        ReportError: as :func:`benchmarks.compare.load`, or a report screened, or of other arguments, settings
+            or code than the first report's.
     """
     loaded = load(paths)
     side = replace(loaded, codes=tuple(code if recorded is None else recorded for recorded in loaded.codes))
-    for path, target, version, screen in zip(paths, side.targets, side.codes, side.screens, strict=True):
+    first = side.arguments[0]
+    for path, recorded, version, screen in zip(paths, side.arguments, side.codes, side.screens, strict=True):
         if screen is not None:
             at_least = screen.get("at_least")
-            raise ReportError(f"{path}: a screened report (--at-least {at_least}): a stratum has no rate of the target")
-        if target != side.targets[0]:
-            keys = sorted(key for key in {*target, *side.targets[0]} if target.get(key) != side.targets[0].get(key))
-            told = "; ".join(f"{key} {target.get(key)} against {side.targets[0].get(key)}" for key in keys)
-            raise ReportError(f"{path}: another target than {paths[0]}'s ({told})")
+            told = f"--at-least {at_least}"
+            raise ReportError(f"{path}: a screened report ({told}): a stratum has no rate of the goal run")
+        if recorded != first:
+            keys = sorted(key for key in {*recorded, *first} if recorded.get(key) != first.get(key))
+            told = "; ".join(
+                f"{key} {shown(recorded.get(key), key)} against {shown(first.get(key), key)}" for key in keys
+            )
+            raise ReportError(f"{path}: another goal run than {paths[0]}'s ({told})")
         if version != side.codes[0]:
             told = f"code_version {version} against {side.codes[0]}"
             raise ReportError(f"{path}: another code than {paths[0]}'s ({told})")
@@ -165,7 +169,7 @@ def markdown(figures: dict[str, Any]) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     """Pool the reports and print the figures (or the JSON)."""
     parser = argparse.ArgumentParser(prog=Path(__file__).name, description=__doc__.splitlines()[0])
-    parser.add_argument("reports", type=Path, nargs="+", metavar="REPORT", help="target.py's reports of one code")
+    parser.add_argument("reports", type=Path, nargs="+", metavar="REPORT", help="goal_runs.py's reports of one code")
     parser.add_argument(
         "--confidence",
         type=float,

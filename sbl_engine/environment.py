@@ -14,12 +14,13 @@ True
 
 from __future__ import annotations
 
+import time
 from typing import Protocol, runtime_checkable
 
 from sbl_rules import ModelError, Observation
 from sbl_rules.ast import check_name
 
-__all__ = ["Environment", "check_actions"]
+__all__ = ["Environment", "TimedEnvironment", "check_actions"]
 
 
 @runtime_checkable
@@ -54,3 +55,37 @@ def check_actions(environment: Environment) -> tuple[str, ...]:
     if len(set(actions)) != len(actions):
         raise ModelError("the environment lists an action twice")
     return actions
+
+
+class TimedEnvironment:
+    """An environment that counts the seconds spent in its world's ``observe`` and ``perform``.
+
+    The learner and the planner cost the rest of a run (``summary()["environment_seconds"]``
+    beside ``seconds``).
+    """
+
+    def __init__(self, world: Environment) -> None:
+        self.world = world
+        self.seconds = 0.0
+        """Wall-clock seconds spent in the world so far."""
+
+    @property
+    def actions(self) -> tuple[str, ...]:
+        """The world's action labels."""
+        return self.world.actions
+
+    def observe(self) -> Observation:
+        """The world's observation, timed."""
+        began = time.perf_counter()
+        try:
+            return self.world.observe()
+        finally:
+            self.seconds += time.perf_counter() - began
+
+    def perform(self, action: str) -> None:
+        """The world's action, timed."""
+        began = time.perf_counter()
+        try:
+            self.world.perform(action)
+        finally:
+            self.seconds += time.perf_counter() - began

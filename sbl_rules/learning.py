@@ -94,9 +94,8 @@ class LearnerState:
         failed_transitions: plan steps that diverged, as (observation before, rule ids), oldest first.
         setbacks: plans dropped in a row since the last detour.
         exploring: exploratory actions left in the current detour.
-        detour_began_in_view: every feature of the goal scene was in view when the current detour
-            began (the detour is then taken whole, however an agent that ends detours at a goal in view
-            is set).
+        settings: the settings the learner ran with, by section (``{"learner": {"reasons": "evidence"},
+            ...}``, as :meth:`sbl_engine.settings.Settings.to_data` gives them); ``None`` when not saved.
         experience: the learner's recent instances (observation before, action, observation
             after), oldest first, from which it chooses the reasons of splits and refinements.
         operator_counts: when the learner learns its priority: (action, operator, predictions,
@@ -140,7 +139,7 @@ class LearnerState:
     failed_transitions: tuple[tuple[Observation, tuple[str, ...]], ...] = ()
     setbacks: int = 0
     exploring: int = 0
-    detour_began_in_view: bool = False
+    settings: dict[str, dict[str, Scalar]] | None = None
     experience: tuple[tuple[Observation, str, Observation], ...] = ()
     operator_counts: tuple[tuple[str | None, Op, int, int], ...] = ()
     rule_operators: tuple[tuple[str, Op], ...] = ()
@@ -157,9 +156,8 @@ class LearnerState:
             value = getattr(self, field.name)
             if field.type == "int" and not _is_int(value):
                 raise ModelError(f"learner state: {field.name} must be an integer, not {value!r}")
-        if not isinstance(self.detour_began_in_view, bool):
-            found = self.detour_began_in_view
-            raise ModelError(f"learner state: detour_began_in_view must be true or false, not {found!r}")
+        if self.settings is not None:
+            _check_settings(self.settings)
         for name in ("next_rule_id", "explore_remaining", "setbacks", "exploring", *COUNTED):
             if getattr(self, name) < 0:
                 raise ModelError(f"learner state: {name} must not be negative")
@@ -330,6 +328,9 @@ class EnvironmentState:
             name or a condition clause's text); ``None`` before it is assigned
             or when the run has none.
         operator: set E's scripted operator, when the run has one.
+        preset: Table 1's set the run was given, when the run saved it.
+        run_goal: the goal the run was given, as given, assigned or not yet; ``None`` when it has none.
+        goal_after: the life's action count at which the run assigns ``run_goal``.
 
     Raises:
         ModelError: a field has the wrong type, a number is not finite, or a
@@ -348,6 +349,9 @@ class EnvironmentState:
     goal_scenes: tuple[tuple[str, Observation], ...] = ()
     goal: str | None = None
     operator: OperatorState | None = None
+    preset: str | None = None
+    run_goal: str | None = None
+    goal_after: int = 0
 
     def __post_init__(self) -> None:
         x, y, angle = _floats((self.x, self.y, self.angle), 3, "environment: pose")
@@ -394,6 +398,23 @@ def _unique(names: list[str], what: str) -> None:
         if name in seen:
             raise ModelError(f"environment: {what} {name} is named twice")
         seen.add(name)
+
+
+Scalar = bool | int | float | str | None
+"""A saved setting's value."""
+
+
+def _check_settings(settings: object) -> None:
+    """Saved settings are a mapping of section names to mappings of setting names to finite scalars."""
+    if not isinstance(settings, dict):
+        raise ModelError("learner state: settings must be a mapping of sections")
+    for section, values in settings.items():
+        if not isinstance(section, str) or not isinstance(values, dict):
+            raise ModelError(f"learner state: settings section {section!r} must be a mapping of settings")
+        for name, value in values.items():
+            finite = not isinstance(value, float) or math.isfinite(value)
+            if not isinstance(name, str) or not isinstance(value, Scalar) or not finite:  # type: ignore[arg-type]
+                raise ModelError(f"learner state: settings {section}.{name} must be a finite number, text or null")
 
 
 def _is_int(value: object) -> bool:

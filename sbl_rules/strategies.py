@@ -308,6 +308,10 @@ def environment_states(draw: st.DrawFn, action_pool: Sequence[str] = ACTIONS) ->
     )
 
 
+def _saved_settings(verify: bool, budget: int) -> dict[str, dict[str, bool | int | float | str | None]]:
+    return {"learner": {"reasons": "evidence", "verify": verify}, "planner": {"budget": budget}}
+
+
 @st.composite
 def learner_states(draw: st.DrawFn, rule_ids: Sequence[str] = (), action_pool: Sequence[str] = ACTIONS) -> LearnerState:
     """A valid learner state whose plan and failed transitions name only ``rule_ids``.
@@ -337,7 +341,7 @@ def learner_states(draw: st.DrawFn, rule_ids: Sequence[str] = (), action_pool: S
         failed_transitions=tuple(draw(st.lists(st.tuples(observations(), ids), max_size=2))),
         setbacks=draw(st.integers(0, 5)),
         exploring=draw(st.integers(0, 5)),
-        detour_began_in_view=draw(st.booleans()),
+        settings=draw(st.none() | st.builds(_saved_settings, st.booleans(), st.integers(1, 900))),
         experience=tuple(draw(st.lists(st.tuples(observations(), actions(action_pool), observations()), max_size=2))),
         operator_counts=records[0],
         rule_operators=records[1],

@@ -2,8 +2,9 @@
 
 Run from anywhere: ``python scripts/generate_schemas.py`` writes
 
-* ``schemas/world-model.schema.json``, from :mod:`sbl_rules.io.filemodel`, and
-* ``schemas/world.schema.json``, from :mod:`sbl_engine.robot.worldfile`.
+* ``schemas/world-model.schema.json``, from :mod:`sbl_rules.io.filemodel`,
+* ``schemas/world.schema.json``, from :mod:`sbl_engine.robot.worldfile`, and
+* ``schemas/settings.schema.json``, from :mod:`sbl_engine.settings`.
 
 ``--check`` writes nothing and exits 1 when a committed schema is out of date;
 ``--dir DIR`` writes (or checks) the schemas in ``DIR`` instead of ``schemas/``.
@@ -21,10 +22,15 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from sbl_engine.robot.worldfile import WORLD_SCHEMA_FILE, world_schema_text  # noqa: E402
+from sbl_engine.settings import SETTINGS_SCHEMA_FILE, settings_schema_text  # noqa: E402
 from sbl_rules.io import atomic_write  # noqa: E402
 from sbl_rules.io.schema import SCHEMA_FILE, schema_text  # noqa: E402
 
-SCHEMAS: dict[str, Callable[[], str]] = {SCHEMA_FILE: schema_text, WORLD_SCHEMA_FILE: world_schema_text}
+SCHEMAS: dict[str, Callable[[], str]] = {
+    SCHEMA_FILE: schema_text,
+    WORLD_SCHEMA_FILE: world_schema_text,
+    SETTINGS_SCHEMA_FILE: settings_schema_text,
+}
 """Each committed schema file and the function that generates its text."""
 
 

@@ -1,4 +1,4 @@
-"""Runs as ``benchmarks/target.py``'s reports record them, for the tests of the scripts that read those reports."""
+"""Runs as ``benchmarks/goal_runs.py``'s reports record them, for the tests of the scripts that read those reports."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
-"""The detour of exploration after failed plans, and ``detour_ends_in_view``: a detour that ends when a plan
-is found with every feature of the goal scene in view."""
+"""The detour of exploration after failed plans: ``patience`` plans dropped or not found in a row start it, and
+its ``detour`` actions are explored whole, with no search for a plan."""
 
 from dataclasses import replace
 from itertools import product
@@ -7,30 +7,39 @@ from itertools import product
 import pytest
 
 from sbl_engine.learner import ActionChosen, Agent, PlanFound, PlanNotFound
+from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import Observation
-from sbl_rules.io.formats import dumps, loads
 
 POSES = [(x, y, h) for x, y, h in product(range(5), range(6), range(0, 8, 2))]
+
+PAPER = Settings.of(
+    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
+)
+"""The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
+when seen, forecasts from each rule's last success."""
+
+BY_PLAN = PAPER.replace(until="plan")
+"""The paper's robot, reaching a goal only by plan, so that a scene seen while exploring does not end a detour."""
 
 
 @pytest.fixture(scope="module")
 def learned():
     world = SymbolicWorld(pose=(2, 3, 0))
-    agent = Agent(world, seed=0)
+    agent = Agent(world, seed=0, settings=PAPER)
     agent.run(400)
     return world, agent
 
 
-def on_detour(learned, start, scene, **settings):
-    """An agent resumed from the learned one at ``start``, with ``scene`` the goal, at the start of a detour
-    (reached only by plan, so that a scene seen while exploring does not end the detour)."""
+def on_detour(learned, start, scene):
+    """An agent resumed from the learned one at ``start``, with ``scene`` the goal, at the start of a detour,
+    reaching the goal only by plan."""
     world, agent = learned
     world.pose = start
     agent.observe()
     agent.set_goal(scene)
-    state = replace(agent.state(), exploring=3, setbacks=0)
-    return Agent.resume(agent.to_model(), state, world, reach_by_plan=True, **settings)
+    state = replace(agent.state(), exploring=3, setbacks=0, settings=BY_PLAN.to_data())
+    return Agent.resume(agent.to_model(), state, world)
 
 
 def steps(agent, count):
@@ -51,77 +60,39 @@ def in_view_goals(learned):
             yield start, scene
 
 
-def test_a_detour_ends_at_a_plan_found_with_the_goals_features_in_view(learned):
-    ended = 0
+def test_with_the_goals_features_in_view_a_detour_explores(learned):
+    tried = 0
     for start, scene in in_view_goals(learned):
-        watchful = on_detour(learned, start, scene, detour_ends_in_view=True)
-        first = watchful.step()
-        (chosen,) = [e for e in first if isinstance(e, ActionChosen)]
-        if any(isinstance(e, PlanFound) for e in first):
-            assert chosen.source == "plan" and watchful.state().exploring == 0
-            ended += 1
         plain = on_detour(learned, start, scene)
+        assert plain.settings == BY_PLAN
         (explored,) = [e for e in plain.step() if isinstance(e, ActionChosen)]
         assert explored.source == "explore" and plain.state().exploring == 2
-    assert ended >= 3
+        tried += 1
+    assert tried >= 3
 
 
-def test_out_of_view_the_detour_is_taken_whole_and_is_the_same_run(learned):
+def test_out_of_view_the_detour_is_taken_whole(learned):
     world, _ = learned
     away = world.scene_at((4, 5, 4))
     start = next(pose for pose in POSES if not away.features.keys() <= view_at(world, pose).features.keys())
-    watchful = on_detour(learned, start, away, detour_ends_in_view=True)
-    events = steps(watchful, 3)
-    assert not any(isinstance(e, (PlanFound, PlanNotFound)) for e in events)
-    assert all(e.source == "explore" for e in events if isinstance(e, ActionChosen))
     plain = on_detour(learned, start, away)
-    assert [e for e in steps(plain, 3) if isinstance(e, ActionChosen)] == [
-        e for e in events if isinstance(e, ActionChosen)
-    ]
+    events = steps(plain, 3)
+    assert not any(isinstance(e, (PlanFound, PlanNotFound)) for e in events)
+    chosen = [e for e in events if isinstance(e, ActionChosen)]
+    assert len(chosen) == 3 and all(e.source == "explore" for e in chosen)
+    assert plain.state().exploring == 0
 
 
-def test_a_search_that_finds_nothing_on_a_detour_is_no_setback(learned):
-    start, scene = next(in_view_goals(learned))
-    beyond = Observation({name: (10**9, 1, 1) for name in scene.features}, scene.sensors)
-    watchful = on_detour(learned, start, beyond, detour_ends_in_view=True)
-    events = watchful.step()
-    assert any(isinstance(e, PlanNotFound) for e in events)
-    assert (watchful.state().exploring, watchful.state().setbacks) == (2, 0)
-
-
-def test_a_detour_that_began_with_the_goal_in_view_is_taken_whole(learned):
-    """Plans that failed with the goal's features in view are not ended by another such plan: a search that finds
-    none there starts the detour (``patience`` 1), which is marked and taken whole, and saved so."""
+def test_with_patience_1_a_search_that_finds_nothing_starts_the_detour(learned):
     world, agent = learned
     start, scene = next(in_view_goals(learned))
     beyond = Observation({name: (10**9, 1, 1) for name in scene.features}, scene.sensors)
     world.pose = start
     agent.observe()
     agent.set_goal(beyond)
-    model, state = agent.to_model(), agent.state()
-    patient = Agent.resume(model, state, world, reach_by_plan=True, patience=1, detour_ends_in_view=True)
+    state = replace(agent.state(), settings=BY_PLAN.replace(patience=1).to_data())
+    patient = Agent.resume(agent.to_model(), state, world)
     assert any(isinstance(e, PlanNotFound) for e in patient.step())
-    began = patient.state()
-    assert began.detour_began_in_view and began.exploring == 3
-    assert loads(dumps(patient.to_model(), "yaml"), "yaml").learner == began
+    assert patient.state().exploring == 3
     events = steps(patient, 3)
     assert not any(isinstance(e, (PlanFound, PlanNotFound)) for e in events)
-    plain = Agent.resume(model, state, world, reach_by_plan=True, patience=1)
-    world.pose = start
-    plain.step()
-    assert plain.state().exploring == 3 and not plain.state().detour_began_in_view
-
-
-def test_a_marked_detour_is_not_ended_by_a_plan_in_view(learned):
-    for start, scene in in_view_goals(learned):
-        ended = on_detour(learned, start, scene, detour_ends_in_view=True)
-        if any(isinstance(e, PlanFound) for e in ended.step()):
-            break
-    world, agent = learned
-    world.pose = start
-    agent.observe()
-    agent.set_goal(scene)
-    marked = replace(agent.state(), exploring=3, setbacks=0, detour_began_in_view=True)
-    whole = Agent.resume(agent.to_model(), marked, world, reach_by_plan=True, detour_ends_in_view=True)
-    (chosen,) = [e for e in whole.step() if isinstance(e, ActionChosen)]
-    assert chosen.source == "explore" and whole.state().exploring == 2

@@ -17,7 +17,7 @@ from benchmarks.baselines.oracle import Oracle, quiet_world
 from benchmarks.baselines.perception import Discretiser, PerceivedEnv
 from benchmarks.baselines.qlearning import QSettings, QTable, evaluate_greedy, q_learn
 from benchmarks.baselines.random_walk import random_walk, walk_rng
-from benchmarks.baselines.sbl_learner import SblRun
+from benchmarks.baselines.sbl_learner import SETTINGS, SblRun
 from benchmarks.baselines.summary import markdown, stat, summarise
 from benchmarks.baselines.transfer import random_walk_legs, with_plan_oracle
 from sbl_engine.experiments.run import run_learning
@@ -214,7 +214,7 @@ def test_the_sbl_driver_acts_as_run_learning_does():
     goal = schedule("A", 1).goal
     run = SblRun("box", "A", 1)
     leg = run.leg(goal, 8)
-    reference = run_learning("box", "A", seed=1, max_actions=8, goal=goal)
+    reference = run_learning("box", "A", seed=1, max_actions=8, goal=goal, settings=SETTINGS)
     assert not reference.goal_reached and not leg.reached and leg.actions == 8
     counters = run.agent.counters
     assert (counters.actions, counters.predictions, counters.surprises, counters.rules) == (

@@ -227,12 +227,11 @@ def test_bench_is_a_registered_command():
 def test_demo_settings_are_the_demos():
     from sbl_engine.cli import demo
 
-    assert (DEMO.preset, DEMO.goal, DEMO.goal_after, DEMO.max_actions, DEMO.reach_by_plan) == (
+    assert (DEMO.preset, DEMO.goal, DEMO.goal_after, DEMO.max_actions) == (
         demo.PRESET,
         demo.GOAL,
         demo.GOAL_AFTER,
         demo.MAX_ACTIONS,
-        demo.REACH_BY_PLAN,
     )
     assert PAPER_MS_PER_ACTION == pytest.approx(282.6, abs=0.1)
 

@@ -1,4 +1,4 @@
-"""``benchmarks/compare.py``: two codes' runs of the end-to-end target, seed by seed."""
+"""``benchmarks/compare.py``: two codes' runs of the end-to-end goal run, seed by seed."""
 
 import json
 import sys
@@ -13,8 +13,9 @@ from reports import run
 from benchmarks.compare import ReportError, Side, compare, load, main, markdown
 
 
-def write(path, runs, **target):
-    path.write_text(json.dumps({"target": target, "runs": runs, "summary": {}}), encoding="utf-8")
+def write(path, runs, settings=None, **goal_run):
+    data = {"goal_run": goal_run, "settings": settings or {}, "runs": runs, "summary": {}}
+    path.write_text(json.dumps(data), encoding="utf-8")
     return path
 
 
@@ -47,10 +48,12 @@ def test_the_worst_ten_consecutive_seeds_of_each_side():
     assert "| worst ten consecutive seeds | 8 (from 0) | 9 (from 2) |" in markdown(figures)
 
 
-def test_reports_of_one_side_are_joined_and_the_arguments_that_differ_are_named(tmp_path, capsys):
-    first = write(tmp_path / "a.json", [run(0, 70), run(1, None)], budget=600, reasons="evidence")
-    second = write(tmp_path / "b.json", [run(2, 80)], reasons="evidence")
-    other = write(tmp_path / "c.json", [run(0, 70), run(1, 90), run(2, 75)], budget=600, reasons="first")
+def test_reports_of_one_side_are_joined_and_the_arguments_and_settings_that_differ_are_named(tmp_path, capsys):
+    """An argument a report does not record is told apart (—) from a setting left at its default."""
+    first = write(tmp_path / "a.json", [run(0, 70), run(1, None)], max_actions=400, goal_after=60)
+    second = write(tmp_path / "b.json", [run(2, 80)], goal_after=60)
+    larger = {"planner": {"budget": 900}}
+    other = write(tmp_path / "c.json", [run(0, 70), run(1, 90), run(2, 75)], larger, max_actions=400)
     assert main(["--base", str(first), str(second), "--other", str(other)]) == 0
     text = capsys.readouterr().out
     assert text.startswith("3 seeds in both (0-2).")
@@ -58,7 +61,8 @@ def test_reports_of_one_side_are_joined_and_the_arguments_that_differ_are_named(
         "gained 1; lost none; 1 the same run; of the seeds both reached by plan otherwise, 1 sooner and 0 later."
         in text
     )
-    assert "budget 600, — against 600" in text and "reasons evidence against first" in text
+    assert "goal_after 60 against —" in text and "max_actions 400, — against 400" in text
+    assert "planner.budget default against 900" in text
     assert main(["--base", str(first), "--other", str(other), "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["gained"] == [1]
 
@@ -71,9 +75,9 @@ def test_no_seed_in_both_says_so():
     ("content", "message"),
     [
         (None, "x.json: cannot read the file"),
-        ("{\n  oops", "x.json:2:3: not a JSON report of benchmarks/target.py"),
-        ('{"runs": [{"seed": 1}]}', "x.json: not a report of benchmarks/target.py"),
-        ("[1, 2]", "x.json: not a report of benchmarks/target.py"),
+        ("{\n  oops", "x.json:2:3: not a JSON report of benchmarks/goal_runs.py"),
+        ('{"runs": [{"seed": 1}]}', "x.json: not a report of benchmarks/goal_runs.py"),
+        ("[1, 2]", "x.json: not a report of benchmarks/goal_runs.py"),
     ],
 )
 def test_a_file_that_is_not_a_report_exits_2_naming_it(tmp_path, capsys, content, message):

@@ -1,4 +1,4 @@
-"""``benchmarks/rate.py``: the failure rate of the end-to-end target at one code, its exact bound and "9 of any 10"."""
+"""``benchmarks/rate.py``: the failure rate of the end-to-end goal run at one code, its bound and "9 of any 10"."""
 
 import json
 import sys
@@ -13,15 +13,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from reports import run
 
 from benchmarks.compare import ReportError, Side
+from benchmarks.goal_runs import GoalRun, report, windows
 from benchmarks.rate import binomial_cdf, main, pooled, rate, short_of, upper_bound
-from benchmarks.target import Target, report, windows
 from sbl_engine.experiments.journal import code_version
 
-TARGET = {"preset": "A", "goal_after": 60}
+ARGUMENTS = {"preset": "A", "goal_after": 60}
 
 
-def write(path, runs, code="0.1.0+abc", target=TARGET, **extra):
-    data = {"target": target, "code_version": code, "runs": runs, "summary": {}, **extra}
+def write(path, runs, code="0.1.0+abc", goal_run=ARGUMENTS, settings=None, **extra):
+    data = {"goal_run": goal_run, "settings": settings or {}, "code_version": code, "runs": runs, "summary": {}}
+    data.update(extra)
     path.write_text(json.dumps(data), encoding="utf-8")
     return path
 
@@ -129,11 +130,14 @@ def test_a_report_that_records_no_code_is_taken_as_the_code_given_and_one_of_ano
     assert rate(pooled([then], code="0.1.0+abc"))["code_version"] == "0.1.0+abc"
 
 
-def test_reports_of_another_target_are_refused_naming_the_argument(tmp_path):
+def test_reports_of_another_goal_run_are_refused_naming_the_argument_or_the_setting(tmp_path):
     first = write(tmp_path / "a.json", [run(0)])
-    other = write(tmp_path / "b.json", [run(1)], target={"preset": "A", "goal_after": 200})
-    with pytest.raises(ReportError, match=r"another target than .*a\.json's \(goal_after 200 against 60\)"):
+    other = write(tmp_path / "b.json", [run(1)], goal_run={"preset": "A", "goal_after": 200})
+    with pytest.raises(ReportError, match=r"another goal run than .*a\.json's \(goal_after 200 against 60\)"):
         pooled([first, other])
+    branching = write(tmp_path / "c.json", [run(2)], settings={"beyond": {"branching": True}})
+    with pytest.raises(ReportError, match=r"c\.json: another goal run .*\(beyond\.branching True against default\)"):
+        pooled([first, branching])
 
 
 def test_a_bad_confidence_exits_2(tmp_path, capsys):
@@ -142,11 +146,11 @@ def test_a_bad_confidence_exits_2(tmp_path, capsys):
     assert stop.value.code == 2 and "--confidence must be between 0 and 1" in capsys.readouterr().err
 
 
-def test_the_target_records_the_code_that_ran_it_so_that_reports_of_two_codes_do_not_pool(tmp_path):
-    data = report(Target(goal_after=0, max_actions=2), [0], 1)
+def test_the_report_records_the_code_that_ran_it_so_that_reports_of_two_codes_do_not_pool(tmp_path):
+    data = report(GoalRun(goal_after=0, max_actions=2), [0], 1)
     assert data["code_version"] == code_version()
     (tmp_path / "now.json").write_text(json.dumps(data))
-    write(tmp_path / "then.json", [run(1)], code=None, target=data["target"])
+    write(tmp_path / "then.json", [run(1)], code=None, goal_run=data["goal_run"], settings=data["settings"])
     with pytest.raises(ReportError, match="another code"):
         pooled([tmp_path / "now.json", tmp_path / "then.json"])
     assert rate(pooled([tmp_path / "now.json"]))["code_version"] == code_version()

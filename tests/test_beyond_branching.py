@@ -12,6 +12,7 @@ import jsonschema
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from pydantic import ValidationError
 
 from sbl_engine.cli import main
 from sbl_engine.experiments.run import run_learning
@@ -42,6 +43,7 @@ from sbl_engine.prover.theorems import (
 from sbl_engine.reporting.console import format_event
 from sbl_engine.reporting.trace import event_record
 from sbl_engine.semantics import holds_on_pair
+from sbl_engine.settings import Settings
 from sbl_rules import (
     And,
     Branch,
@@ -72,6 +74,18 @@ from sbl_rules.strategies import (
 
 FAST = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 PROVED = settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+PAPER = Settings.of(
+    reasons="first",
+    explore_by="action",
+    approach="off",
+    step_check="forecast",
+    until="seen",
+    magnitudes="last",
+    combinations=4,
+)
+"""The paper's learner and robot, which branching was made for: the first difference as the reason, every
+action drawn alike, no step towards the nearest forecast, a plan step judged by its forecast, a goal reached
+when first seen, forecasts from each rule's last success in up to four combinations."""
 TEXT = "Rule 4 ~ 5: (RedWall, %, 0) → FORWARD → (RedWall, >) [7] | (RedWall, <=) AND (WhiteFloor, ~) [3]"
 
 
@@ -312,10 +326,10 @@ class Coin:
             self._heads = self._random.random() < 0.7
 
 
-def live(branching: Branching | None, actions: int = 150, **settings: object) -> tuple[Agent, list]:
-    """The paper's reasons (``reasons="first"``) on the coin, with or without the branching switch."""
-    settings.setdefault("reasons", "first")
-    agent = Agent(Coin(5), seed=1, exploration="random", branching=branching, **settings)
+def live(branching: bool, actions: int = 150, **fields: object) -> tuple[Agent, list]:
+    """The paper's learner (:data:`PAPER`) on the coin, with the branching switch on or off; ``fields`` change
+    other settings."""
+    agent = Agent(Coin(5), seed=1, exploration="random", settings=PAPER.replace(branching=branching, **fields))
     events: list = []
     agent.subscribe(events.append)
     agent.run(actions)
@@ -323,10 +337,10 @@ def live(branching: Branching | None, actions: int = 150, **settings: object) ->
 
 
 def test_without_branching_the_coin_gives_unexplained_surprises_and_with_it_frequencies():
-    _, off = live(None)
+    _, off = live(False)
     assert any(isinstance(event, SurpriseUnexplained) for event in off)
     assert not any(isinstance(event, RuleBranched) for event in off)
-    agent, on = live(Branching(), verify=True)
+    agent, on = live(True, verify=True)
     probabilistic_rules_ = [rule for rule in agent.rules if rule.branches]
     assert probabilistic_rules_
     assert check_model(agent.to_model()) == []
@@ -349,7 +363,7 @@ def _outcomes_since_branching(events: list, rule_id: str) -> int:
 
 
 def test_a_plan_through_a_probabilistic_step_is_replanned_not_avoided():
-    agent, _ = live(Branching(), actions=80)
+    agent, _ = live(True, actions=80)
     by_plan = diverged = 0
     for _ in range(8):
         while agent.observation.feature("Coin") is not None:
@@ -367,28 +381,34 @@ def test_a_plan_through_a_probabilistic_step_is_replanned_not_avoided():
 
 
 def test_a_checkpointed_branching_run_resumes_byte_identical():
-    agent, _ = live(Branching(), actions=120)
+    agent, _ = live(True, actions=120)
     whole = dumps(agent.to_model(), "yaml")
     coin = Coin(5)
-    first = Agent(coin, seed=1, exploration="random", branching=Branching(), reasons="first")
+    switched = PAPER.replace(branching=True)
+    first = Agent(coin, seed=1, exploration="random", settings=switched)
     first.run(60)
     saved = loads(dumps(first.to_model(), "sbl"), "sbl")
     assert any(rule.branches for rule in saved.rules)
-    resumed = Agent.resume(saved, environment=coin, exploration="random", branching=Branching(), reasons="first")
+    with pytest.raises(ModelError, match=r"beyond\.branching"):
+        Agent.resume(saved, environment=coin, exploration="random", settings=PAPER)
+    resumed = Agent.resume(saved, environment=coin, exploration="random")
+    assert resumed.settings == switched
     resumed.run(60)
     assert dumps(resumed.to_model(), "yaml") == whole
+    given = Agent.resume(loads(dumps(first.to_model(), "sbl"), "sbl"), environment=Coin(5), settings=switched)
+    assert given.settings == switched
 
 
 def test_the_default_learner_makes_the_coin_probabilistic_without_the_switch():
-    agent, events = live(None, reasons="evidence", verify=True)
+    agent, events = live(False, reasons="evidence", verify=True)
     assert [rule for rule in agent.rules if rule.branches]
     assert not any(isinstance(event, SurpriseUnexplained) for event in events)
     assert check_model(agent.to_model()) == []
 
 
 def test_switched_off_the_learner_is_the_papers():
-    agent, events = live(None, actions=120)
-    default = Agent(Coin(5), seed=1, exploration="random", reasons="first")
+    agent, events = live(False, actions=120)
+    default = Agent(Coin(5), seed=1, exploration="random", settings=PAPER)
     default.run(120)
     assert dumps(default.to_model(), "yaml") == dumps(agent.to_model(), "yaml")
     assert not any(rule.branches for rule in agent.rules)
@@ -396,17 +416,23 @@ def test_switched_off_the_learner_is_the_papers():
 
 
 def test_a_short_robot_run_in_set_g_with_branching_proves_and_learns_probabilistic_rules():
-    result = run_learning("box", "G", 0, 160, branching=Branching())
+    result = run_learning("box", "G", 0, 160, settings=Settings.of(branching=True))
     model = result.model()
     assert any(rule.branches for rule in model.rules)
     assert check_model(model) == []
     assert loads(dumps(model, "sbl"), "sbl") == model
 
 
+def _branching_file(tmp_path) -> str:
+    path = tmp_path / "branching.yaml"
+    path.write_text("beyond:\n  branching: true\n", encoding="utf-8")
+    return str(path)
+
+
 def test_sbl_learn_takes_branching_and_keeps_its_json_contract(tmp_path):
     out = tmp_path / "g.yaml"
     lines = []
-    for flags in ((), ("--branching",)):
+    for flags in ((), ("--settings", _branching_file(tmp_path))):
         buffer = io.StringIO()
         with contextlib.redirect_stdout(buffer):
             status = main(["learn", "--preset", "G", "--max-actions", "30", "--json", "--out", str(out), *flags])
@@ -429,14 +455,23 @@ def test_the_console_and_the_trace_tell_a_branching():
 def test_branching_settings_are_checked():
     with pytest.raises(ModelError):
         Branching(max_branches=1)
+    with pytest.raises(ValidationError, match="max_branches"):
+        Settings.of(branching=True, max_branches=1)
 
 
 def test_sbl_learn_with_branching_resumed_from_a_checkpoint_ends_byte_identical(tmp_path):
     whole, part = tmp_path / "whole.yaml", tmp_path / "part.yaml"
-    command = ["learn", "--preset", "G", "--seed", "2", "--branching", "--json"]
-    with contextlib.redirect_stdout(io.StringIO()):
+    switched = _branching_file(tmp_path)
+    command = ["learn", "--preset", "G", "--seed", "2", "--settings", switched, "--json"]
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()) as errors:
         assert main([*command, "--max-actions", "120", "--out", str(whole)]) == 0
         assert main([*command, "--max-actions", "70", "--out", str(part)]) == 0
         assert any(rule.branches for rule in loads(part.read_text(encoding="utf-8"), "yaml").rules)
+        other = tmp_path / "other.yaml"
+        other.write_text("beyond:\n  branching: false\n", encoding="utf-8")
+        resumed = ["learn", "--resume", str(part), "--json", "--out", str(part)]
+        assert main([*resumed, "--max-actions", "120", "--settings", str(other)]) == 2
+        assert "beyond.branching" in errors.getvalue()
+        assert main([*resumed, "--max-actions", "95"]) == 0
         assert main([*command, "--max-actions", "120", "--resume", str(part), "--out", str(part)]) == 0
     assert part.read_bytes() == whole.read_bytes()

@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import io
 import json
+import re
 from dataclasses import replace
 from fractions import Fraction
 
@@ -12,6 +13,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from pydantic import ValidationError
 
 from sbl_engine.cli import main
 from sbl_engine.learner import Agent, Forgetting, GoalReached, PlanAbandoned, RuleForgotten, RuleMemory
@@ -25,6 +27,7 @@ from sbl_engine.prover.theorems import check_model
 from sbl_engine.reporting.console import format_event
 from sbl_engine.reporting.series import counters_from_trace
 from sbl_engine.reporting.trace import event_record
+from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import Rewired, SymbolicWorld
 from sbl_rules import (
     Condition,
@@ -50,6 +53,23 @@ from sbl_rules.strategies import (
 FAR = Observation({"RedWall": (3600, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
 NEARER = Observation({"RedWall": (4800, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
 RED, FLOOR = Condition("RedWall", "%"), Condition("WhiteFloor", "%")
+PAPER = Settings.of(
+    reasons="first",
+    explore_by="action",
+    approach="off",
+    step_check="forecast",
+    until="seen",
+    magnitudes="last",
+    combinations=4,
+)
+"""The paper's learner and robot, which forgetting was made for: the first difference as the reason, every
+action drawn alike, no step towards the nearest forecast, a plan step judged by its forecast, a goal reached
+when first seen, forecasts from each rule's last success in up to four combinations."""
+
+
+def _records(text: str) -> list[str]:
+    """The rules' records in a saved model (YAML, JSON or the notation), not the settings' ``forget_min_trials``."""
+    return re.findall(r'^\s*"?trials"?:.*$|^@record .*$', text, re.MULTILINE)
 
 
 # The record on rules and in files
@@ -164,6 +184,9 @@ def test_a_rule_is_due_exactly_when_its_rate_is_below_the_threshold_after_enough
 def test_bad_forgetting_settings_are_refused(arguments):
     with pytest.raises(ModelError):
         Forgetting(**arguments)
+    fields = {f"forget_{name}": value for name, value in arguments.items()}
+    with pytest.raises(ValidationError, match="forget_"):
+        Settings.of(forget=True, **fields)
 
 
 def _walk(agent: Agent, actions: int) -> None:
@@ -172,7 +195,10 @@ def _walk(agent: Agent, actions: int) -> None:
 
 
 def test_counting_is_passive_and_every_validation_is_on_some_rules_record():
-    plain, counting = Agent(SymbolicWorld(), seed=4), Agent(SymbolicWorld(), seed=4, success_rates=True)
+    plain, counting = (
+        Agent(SymbolicWorld(), seed=4),
+        Agent(SymbolicWorld(), seed=4, settings=Settings.of(success_rates=True)),
+    )
     _walk(plain, 250)
     _walk(counting, 250)
     strip = [replace(rule, trials=0, successes=0) for rule in counting.rules]
@@ -188,9 +214,13 @@ def test_counting_is_passive_and_every_validation_is_on_some_rules_record():
 def test_the_paper_configuration_saves_the_same_bytes_as_before():
     agent = Agent(SymbolicWorld(), seed=2)
     _walk(agent, 120)
-    for format in ("yaml", "sbl"):
+    for format in ("yaml", "json", "sbl"):
         text = dumps(agent.to_model(), format)
-        assert "trials" not in text and "@record" not in text
+        assert _records(text) == [] and "@record" not in text, format
+    counting = Agent(SymbolicWorld(), seed=2, settings=Settings.of(success_rates=True))
+    _walk(counting, 120)
+    for format in ("yaml", "json", "sbl"):
+        assert _records(dumps(counting.to_model(), format)), format
 
 
 # Forgetting and its identity
@@ -262,12 +292,20 @@ def test_a_plain_rule_is_forgotten_alone():
 # The learner with forgetting, in a world that changes: the paper's reasons, which forgetting was made for
 
 
-def _rewired_life(seed: int, forgetting: Forgetting, goal: bool = False) -> tuple[Agent, list[object]]:
+def _forgetting(settings: Settings) -> Forgetting:
+    """The forgetting that ``settings`` turn on."""
+    beyond = settings.beyond
+    return Forgetting(beyond.forget_threshold, beyond.forget_min_trials, beyond.forget_horizon)
+
+
+def _rewired_life(seed: int, settings: Settings, goal: bool = False) -> tuple[Agent, list[object]]:
+    """``settings`` with forgetting and success rates on (the planner's reliability cost with them), a budget of
+    120 nodes, and every construction proved without a goal."""
     world = Rewired(SymbolicWorld())
-    planner = PlannerSettings(budget=120, reliability_cost=1.0)
-    agent = Agent(
-        world, seed=seed, forgetting=forgetting, success_rates=True, verify=not goal, planner=planner, reasons="first"
-    )
+    chosen = settings.replace(forget=True, success_rates=True, verify=not goal, budget=120)
+    assert chosen.planner.reliability_cost == 1.0
+    forgetting = _forgetting(chosen)
+    agent = Agent(world, seed=seed, settings=chosen)
     events: list[object] = []
     agent.subscribe(events.append)
     for index in range(400 if not goal else 260):
@@ -283,7 +321,7 @@ def _rewired_life(seed: int, forgetting: Forgetting, goal: bool = False) -> tupl
 
 @pytest.fixture(scope="module")
 def rewired_life() -> tuple[Agent, list[object]]:
-    return _rewired_life(1, Forgetting())
+    return _rewired_life(1, PAPER)
 
 
 def test_after_the_world_changes_rules_are_forgotten_and_the_model_stays_sound(rewired_life):
@@ -300,7 +338,8 @@ def test_after_the_world_changes_rules_are_forgotten_and_the_model_stays_sound(r
 
 
 def test_a_life_with_goals_and_forgetting_saves_a_consistent_state_at_every_step():
-    _, events = _rewired_life(3, Forgetting(min_trials=4, threshold=0.4, horizon=16), goal=True)
+    tuned = PAPER.replace(forget_min_trials=4, forget_threshold=0.4, forget_horizon=16)
+    _, events = _rewired_life(3, tuned, goal=True)
     assert any(isinstance(event, RuleForgotten) for event in events)
     assert any(isinstance(event, GoalReached) and event.by_plan for event in events)
 
@@ -322,7 +361,7 @@ def test_a_plan_step_on_a_forgotten_rule_is_dropped_with_the_failed_transitions_
         failed_transitions=((start, ("1",)), (nearer, ("2",))),
     )
     model = WorldModel(actions=world.actions, rules=(wrong, grows), learner=state)
-    agent = Agent.resume(model, environment=world, forgetting=Forgetting())
+    agent = Agent.resume(model, environment=world, settings=PAPER.replace(reasons="evidence", forget=True))
     events = agent.step()
     assert [type(event).__name__ for event in events if isinstance(event, (RuleForgotten, PlanAbandoned))] == [
         "RuleForgotten",
@@ -343,11 +382,11 @@ def test_the_trace_series_follows_forgotten_rules(rewired_life):
 
 
 def test_a_life_with_forgetting_resumes_exactly_from_any_file():
-    forgetting = Forgetting(min_trials=4, threshold=0.4, horizon=16)
+    tuned = PAPER.replace(forget=True, forget_min_trials=4, forget_threshold=0.4, forget_horizon=16, success_rates=True)
 
     def life(cut: int | None) -> tuple[str, int]:
         world = SymbolicWorld()
-        agent = Agent(world, seed=5, forgetting=forgetting, success_rates=True, reasons="first")
+        agent = Agent(world, seed=5, settings=tuned)
         forgotten: list[object] = []
         agent.subscribe(lambda event: forgotten.append(event) if isinstance(event, RuleForgotten) else None)
         for index in range(200):
@@ -356,14 +395,13 @@ def test_a_life_with_forgetting_resumes_exactly_from_any_file():
             if index == cut:
                 format = ("yaml", "json", "sbl")[index % 3]
                 model = loads(dumps(agent.to_model(), format), format)
-                agent = Agent.resume(
-                    model, environment=world, forgetting=forgetting, success_rates=True, reasons="first"
-                )
+                agent = Agent.resume(model, environment=world, settings=tuned if index % 2 else None)
+                assert agent.settings == tuned
             agent.step()
         return dumps(agent.to_model(), "yaml"), len(forgotten)
 
     whole, forgotten = life(None)
-    assert "trials" in whole and forgotten
+    assert _records(whole) and forgotten
     for cut in (90, 151):
         assert life(cut)[0] == whole, cut
 
@@ -402,15 +440,22 @@ def _learn(*argv: str) -> int:
     return status
 
 
-def test_sbl_learn_tuning_forgetting_needs_forget():
-    assert _learn("--forget-threshold", "0.5", "--max-actions", "1") == 2
-    assert "--forget-threshold and --forget-min-trials need --forget" in _learn.errors  # type: ignore[attr-defined]
-    assert _learn("--forget", "--forget-threshold", "2", "--max-actions", "1") == 2
-    assert "threshold" in _learn.errors  # type: ignore[attr-defined]
+def _settings_file(tmp_path, text: str) -> str:
+    path = tmp_path / "settings.yaml"
+    path.write_text(text, encoding="utf-8")
+    return str(path)
+
+
+def test_sbl_learn_refuses_a_forgetting_setting_out_of_range_naming_its_place(tmp_path):
+    path = _settings_file(tmp_path, "beyond:\n  forget: true\n  forget_threshold: 2\n")
+    assert _learn("--settings", path, "--max-actions", "1") == 2
+    assert f"{path}:3:" in _learn.errors and "forget_threshold" in _learn.errors  # type: ignore[attr-defined]
 
 
 def test_sbl_learn_with_success_rates_saves_the_records(tmp_path):
     out = tmp_path / "model.yaml"
-    assert _learn("--success-rates", "--forget", "--seed", "1", "--max-actions", "25", "--out", str(out)) == 0
+    path = _settings_file(tmp_path, "beyond:\n  success_rates: true\n  forget: true\n")
+    assert _learn("--settings", path, "--seed", "1", "--max-actions", "25", "--out", str(out)) == 0
     model = loads(out.read_text(encoding="utf-8"), "yaml")
+    assert model.learner.settings["beyond"]["success_rates"] and model.learner.settings["beyond"]["forget"]
     assert sum(rule.trials for rule in model.rules if not rule.abstract) == model.learner.predictions

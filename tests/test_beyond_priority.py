@@ -11,12 +11,14 @@ from dataclasses import replace
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from pydantic import ValidationError
 
 from sbl_engine.cli import main
 from sbl_engine.experiments.run import run_learning
 from sbl_engine.learner import Agent, Learner, RuleCreated, RuleMemory
 from sbl_engine.learner.priority import OperatorRecord, adapted_priority, records_changes, smoothed_rates
 from sbl_engine.learner.transfer import transfers
+from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, LearnerState, ModelError, ModelFileError, Not, Observation, Prediction, Rule
 from sbl_rules.io.formats import dumps, loads
@@ -164,7 +166,7 @@ def test_an_agent_without_the_switch_saves_no_operator_counts():
 
 
 def test_the_counts_round_trip_through_every_format():
-    agent = Agent(SymbolicWorld(), seed=2, priority_learning="action")
+    agent = Agent(SymbolicWorld(), seed=2, settings=Settings.of(priority_learning="action"))
     agent.run(60)
     model = agent.to_model()
     assert model.learner.operator_counts and model.learner.rule_operators
@@ -177,9 +179,10 @@ def test_bad_counts_are_refused_with_their_place():
         LearnerState(seed=0, rng_state=1, rng_inc=1, operator_counts=((None, Op.GT, 1, 2),))
     with pytest.raises(ModelError, match="counted twice"):
         LearnerState(seed=0, rng_state=1, rng_inc=1, operator_counts=((None, Op.GT, 1, 0), (None, Op.GT, 2, 0)))
-    text = dumps(Agent(SymbolicWorld(), seed=2, priority_learning="operator").to_model(), "yaml")
+    text = dumps(Agent(SymbolicWorld(), seed=2, settings=Settings.of(priority_learning="operator")).to_model(), "yaml")
+    assert text.count("\nlearner:\n") == 1
     text = text.replace(
-        "learner:\n", "learner:\n  operator_counts:\n  - {operator: '>', predictions: 1, surprises: 3}\n"
+        "\nlearner:\n", "\nlearner:\n  operator_counts:\n  - {operator: '>', predictions: 1, surprises: 3}\n"
     )
     with pytest.raises(ModelFileError) as caught:
         loads(text, "yaml", source="m.yaml")
@@ -188,39 +191,48 @@ def test_bad_counts_are_refused_with_their_place():
 
 @pytest.mark.parametrize("mode", ["operator", "action"])
 def test_a_learner_that_learns_its_priority_resumes_exactly(mode):
-    whole = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=5, priority_learning=mode)
+    learning = Settings.of(priority_learning=mode)
+    whole = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=5, settings=learning)
     whole.run(160)
-    first = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=5, priority_learning=mode)
+    first = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=5, settings=learning)
     world = first._env
     first.run(70)
     model = loads(dumps(first.to_model(), "yaml"), "yaml")
-    resumed = Agent.resume(model, environment=SymbolicWorld(pose=world.pose), priority_learning=mode)
+    with pytest.raises(ModelError, match=r"beyond\.priority_learning"):
+        Agent.resume(model, environment=SymbolicWorld(pose=world.pose), settings=Settings())
+    resumed = Agent.resume(model, environment=SymbolicWorld(pose=world.pose))
+    assert resumed.settings == learning
     resumed.run(90)
     assert dumps(resumed.to_model(), "yaml") == dumps(whole.to_model(), "yaml")
     assert whole.state().operator_counts
 
 
 def test_an_unknown_mode_is_refused():
-    with pytest.raises(ModelError, match="priority learning"):
-        Agent(SymbolicWorld(), priority_learning="sometimes")
+    with pytest.raises(ValidationError, match="priority_learning"):
+        Settings.of(priority_learning="sometimes")
+    with pytest.raises(ModelError, match=r"beyond\.priority_learning"):
+        Settings.from_data({"beyond": {"priority_learning": "sometimes"}})
 
 
 def test_sbl_learn_learns_the_priority_and_resumes_byte_identically(tmp_path):
     whole, part = tmp_path / "whole.yaml", tmp_path / "part.yaml"
-    command = ("learn", "--preset", "C", "--seed", "1", "--learn-priority", "--json")
+    learning = tmp_path / "priority.yaml"
+    learning.write_text("beyond:\n  priority_learning: action\n", encoding="utf-8")
+    command = ("learn", "--preset", "C", "--seed", "1", "--settings", str(learning), "--json")
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
         assert main([*command, "--max-actions", "40", "--out", str(whole)]) == 0
         assert main([*command, "--max-actions", "15", "--out", str(part)]) == 0
-        assert main([*command, "--max-actions", "40", "--resume", str(part), "--out", str(part)]) == 0
-    summary = json.loads(out.getvalue().splitlines()[0])
-    assert set(summary["creation_priority"]) == {"FORWARD", "BACKWARD", "LEFT", "RIGHT"}
+        assert main(["learn", "--resume", str(part), "--json", "--max-actions", "40", "--out", str(part)]) == 0
+    summaries = [json.loads(line) for line in out.getvalue().splitlines()]
+    for summary in summaries:
+        assert set(summary["creation_priority"]) == {"FORWARD", "BACKWARD", "LEFT", "RIGHT"}
     assert part.read_bytes() == whole.read_bytes()
     assert b"operator_counts" in whole.read_bytes()
 
 
 def test_run_learning_on_set_c_moves_a_surprised_size_operator_behind_the_untried_ones():
-    result = run_learning(preset="C", seed=0, max_actions=80, priority_learning="action")
+    result = run_learning(preset="C", seed=0, max_actions=80, settings=Settings.of(priority_learning="action"))
     agent = result.agent
     record = agent._learner.operators
     assert record.counts
@@ -346,12 +358,13 @@ def test_no_transfer_without_the_switch_or_a_schema_of_two_features():
 
 
 def test_feature_abstraction_on_the_box_is_deterministic_and_resumes_exactly():
-    whole = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=4, feature_abstraction=True)
+    abstraction = Settings.of(feature_abstraction=True)
+    whole = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=4, settings=abstraction)
     whole.run(200)
-    again = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=4, feature_abstraction=True)
+    again = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=4, settings=abstraction)
     world = again._env
     again.run(100)
-    resumed = Agent.resume(again.to_model(), environment=SymbolicWorld(pose=world.pose), feature_abstraction=True)
+    resumed = Agent.resume(again.to_model(), environment=SymbolicWorld(pose=world.pose), settings=abstraction)
     resumed.run(100)
     assert resumed.to_model() == whole.to_model()
     assert whole._learner.transferred > 0

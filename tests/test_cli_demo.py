@@ -1,5 +1,7 @@
 """``sbl demo``: the project's main job writes its four files and says whether the goal was reached by plan."""
 
+import re
+
 import cv2
 import pytest
 
@@ -17,8 +19,12 @@ def test_the_default_seed_reaches_the_goal_by_plan_and_writes_valid_files(tmp_pa
     status = main(["demo", "--out", str(tmp_path)])
     out = capsys.readouterr().out
     assert status == 0
-    assert "Goal set: the scene" in out and "Plan found: " in out and "Goal reached by the plan" in out
+    assert "Goal set: red-blue, the scene {OBJ" in out and "Plan found: " in out
+    assert "Goal red-blue reached by the plan" in out
     assert "reached by a plan of" in out and "exit status  0" in out.splitlines()[-1]
+    assert re.search(r"OBJ\d \((red|blue|green|yellow|white|grey|gray)[a-z ]*\)", out), "features show their colour"
+    assert re.search(r"wants +OBJ\d \([a-z ]+\): \d+ pixels at", out), "the summary says what the goal wants"
+    assert max(len(line) for line in out.splitlines()) <= 100
     model = load_model(tmp_path / FILES["model"])
     assert model.rules and model.learner is not None
     assert check_file(str(tmp_path / FILES["model"])) == []

@@ -80,6 +80,8 @@ EXPECTED_FIRST_PROBLEM = {
     "unsupported_version.json": "3:14: unsupported format version 3: this sbl reads version 1",
     "wrong_types.json": "4:14: actions: expected a list, not string 'FORWARD'",
     "zeros.json": "1:1: a NUL character (is this a binary file?): not allowed in a JSON file",
+    "settings_bad_value.yaml": "3:10: acting.until: input should be 'plan' or 'seen'",
+    "settings_unknown_key.yaml": "3:3: unknown field 'budgt' (did you mean 'budget'?)",
 }
 
 

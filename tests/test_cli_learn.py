@@ -2,7 +2,6 @@
 
 import io
 import json
-from dataclasses import replace
 
 import pytest
 
@@ -34,17 +33,18 @@ def test_json_prints_the_runs_figures_as_the_last_line(capsys):
     assert figures["goal_reached"] is False and figures["plan_length"] is None
 
 
-def test_a_goal_in_view_when_given_counts_only_once_a_plan_reaches_it(capsys):
+def test_a_goal_in_view_when_given_counts_only_once_a_plan_reaches_it(capsys, tmp_path):
     """Seed 9 already sees red-blue at action 60: by default the run goes on until a plan brings it back;
-    ``--until seen`` ends the run there, not by a plan (the paper's trial). Exploring by action, the plan
-    comes within seven actions (by effect, at 167)."""
+    ``acting.until: seen`` ends the run there, not by a plan (the paper's trial)."""
+    by_action, seen = tmp_path / "action.yaml", tmp_path / "seen.yaml"
+    by_action.write_text("acting:\n  explore_by: action\n", encoding="utf-8")
+    seen.write_text("acting:\n  explore_by: action\n  until: seen\n", encoding="utf-8")
     argv = ["learn", "--seed", "9", "--goal-scene", "red-blue", "--goal-after", "60", "--max-actions", "100", "--json"]
-    argv += ["--explore-by", "action"]
-    assert main(argv) == 0
+    assert main([*argv, "--settings", str(by_action)]) == 0
     pursued = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert pursued["seen_by_chance"] >= 1 and pursued["reached_by_plan"] is True
     assert 60 < pursued["goal_at"] == pursued["actions"] <= 100
-    assert main([*argv, "--until", "seen"]) == 0
+    assert main([*argv, "--settings", str(seen)]) == 0
     first = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert (first["goal_at"], first["actions"], first["reached_by_plan"], first["seen_by_chance"]) == (60, 60, False, 0)
 
@@ -53,7 +53,9 @@ def test_without_json_the_trace_and_a_summary_are_printed(capsys):
     assert main(["learn", "--preset", "b", "--seed", "1", "--max-actions", "15"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert any("New rule: Rule 1" in line for line in lines)
-    assert lines[-1].startswith("set B, seed 1: 15 actions, ")
+    assert lines[-2].startswith("set B, seed 1: 15 actions, ")
+    assert lines[-1].endswith(" s of them in the world")
+    assert max(len(line) for line in lines) <= 100
 
 
 def test_out_saves_the_same_bytes_for_the_same_seed_and_resume_goes_on(tmp_path, capsys):
@@ -99,13 +101,8 @@ def test_interactive_enter_confirms_the_recommended_action(monkeypatch, capsys):
         (["--preset", "Z"], "invalid choice"),
         (["--max-actions", "-3"], "expected a whole number"),
         (["--seed", "x"], "expected a whole number"),
-        (["--combinations", "0"], "expected a whole number 1 or more"),
-        (["--combinations", "x"], "expected a whole number 1 or more"),
-        (["--budget", "0"], "expected a whole number 1 or more"),
-        (["--budget", "many"], "expected a whole number 1 or more"),
         (["--goal", "(OBJ1, %, 0)", "--goal-scene", "red-blue"], "not allowed with argument"),
-        (["--approach", "yes"], "invalid choice"),
-        (["--step-check", "luck"], "invalid choice"),
+        (["--budget", "600"], "unrecognized arguments: --budget"),
     ],
 )
 def test_bad_arguments_are_usage_errors(argv, message, capsys):
@@ -124,6 +121,7 @@ def test_bad_arguments_are_usage_errors(argv, message, capsys):
         (["--out", "model.txt"], "expected .yaml, .yml, .json or .sbl"),
         (["--world", "nowhere"], "nowhere"),
         (["--resume", "missing.yaml"], "missing.yaml"),
+        (["--settings", "missing.yaml"], "missing.yaml"),
     ],
 )
 def test_bad_requests_exit_2_with_one_message(argv, message, capsys, tmp_path, monkeypatch):
@@ -133,63 +131,44 @@ def test_bad_requests_exit_2_with_one_message(argv, message, capsys, tmp_path, m
     assert message in err and "Traceback" not in err
 
 
-def test_combinations_defaults_to_the_robots_planner():
-    import argparse
-
-    from sbl_engine.cli.arguments import robot_planner
-    from sbl_engine.cli.learn import register
-    from sbl_engine.experiments.run import ROBOT_PLANNER
-    from sbl_engine.planning.planner import DEFAULT_SETTINGS
-
-    parser = argparse.ArgumentParser()
-    register(parser.add_subparsers())
-    assert robot_planner(parser.parse_args(["learn"])) == ROBOT_PLANNER and ROBOT_PLANNER.combinations == 1
-    assert ROBOT_PLANNER.magnitudes == "feature"
-    chosen = robot_planner(parser.parse_args(["learn", "--combinations", "3", "--magnitudes", "last"]))
-    assert (chosen.combinations, chosen.magnitudes) == (3, "last")
-    assert ROBOT_PLANNER.support == 0 and robot_planner(parser.parse_args(["learn", "--support", "0.5"])).support == 0.5
-    for bad in ("1.5", "-0.1", "half"):
-        with pytest.raises(SystemExit):
-            parser.parse_args(["learn", "--support", bad])
-    assert robot_planner(parser.parse_args(["learn", "--budget", "1200"])) == replace(ROBOT_PLANNER, budget=1200)
-    assert ROBOT_PLANNER.budget == DEFAULT_SETTINGS.budget, "--help names the engine's budget as the default"
-    learned = robot_planner(parser.parse_args(["learn", "--size-steps", "learned"]))
-    assert learned == replace(ROBOT_PLANNER, size_steps="learned") and ROBOT_PLANNER.size_steps == "fixed"
-    with pytest.raises(SystemExit):
-        parser.parse_args(["learn", "--size-steps", "25%"])
-
-
-def test_section_viii_switches_and_the_detour_reach_the_run(monkeypatch, capsys):
-    """``sbl learn``'s ``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget`` (tuned),
-    ``--detour-ends-in-view``, ``--approach`` and ``--step-check`` reach ``run_learning``; left out, the paper's
-    learner, a whole detour, the robot's approach in view and its steps judged by their rules."""
+def test_a_settings_file_reaches_the_run(monkeypatch, capsys, tmp_path):
+    """Every section of ``--settings`` reaches the agent; left out, the defaults; section VIII's extensions
+    print what they learned (the creation priority)."""
     import sbl_engine.experiments.run as run
-    from sbl_engine.learner.branching import Branching
-    from sbl_engine.learner.forgetting import Forgetting
+    from sbl_engine.settings import Settings
 
-    names = (
-        "branching",
-        "priority_learning",
-        "success_rates",
-        "forgetting",
-        "detour_ends_in_view",
-        "approach",
-        "step_check",
-    )
     given = []
 
-    def recording(**settings):
-        given.append(tuple(settings[name] for name in names))
-        return run_learning(**settings)
+    def recording(**arguments):
+        result = run_learning(**arguments)
+        given.append(result.agent.settings)
+        return result
 
     monkeypatch.setattr(run, "run_learning", recording)
+    mine = tmp_path / "mine.yaml"
+    mine.write_text(
+        "beyond:\n  priority_learning: action\n  success_rates: true\n  forget: true\n  forget_min_trials: 4\n"
+        'acting:\n  approach: "off"\n  step_check: forecast\nplanner:\n  budget: 90\n',
+        encoding="utf-8",
+    )
     argv = ["learn", "--max-actions", "1", "--json"]
-    switches = ["--branching", "--learn-priority", "--success-rates", "--forget", "--forget-min-trials", "4"]
-    assert main(argv) == main([*argv, *switches, "--detour-ends-in-view", "--approach"]) == 0
-    assert main([*argv, "--approach", "off", "--step-check", "forecast"]) == 0
-    capsys.readouterr()
-    assert given == [
-        (None, None, False, None, False, "in-view", "rules"),
-        (Branching(), "action", True, Forgetting(min_trials=4), True, "any", "rules"),
-        (None, None, False, None, False, "off", "forecast"),
-    ]
+    assert main(argv) == main([*argv, "--settings", str(mine)]) == 0
+    printed = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert set(printed["creation_priority"]) == {
+        "FORWARD",
+        "BACKWARD",
+        "LEFTSMALL",
+        "LEFTLARGE",
+        "RIGHTSMALL",
+        "RIGHTLARGE",
+    }
+    expected = Settings.of(
+        priority_learning="action",
+        success_rates=True,
+        forget=True,
+        forget_min_trials=4,
+        approach="off",
+        step_check="forecast",
+        budget=90,
+    )
+    assert given == [Settings(), expected]

@@ -8,6 +8,7 @@ import pytest
 
 from sbl_engine.cli import main
 from sbl_engine.experiments.run import run_learning
+from sbl_engine.settings import Settings
 from sbl_rules.io.formats import load_model, save_model
 
 KEYS = {
@@ -84,32 +85,33 @@ def test_missing_arguments_exit_2(model_file):
     assert stopped.value.code == 2
 
 
-def test_the_planner_options_of_learn_reach_the_run(model_file, monkeypatch, capsys):
-    """``--magnitudes``, ``--combinations``, ``--support`` and ``--budget`` are ``sbl learn``'s: given, they
-    set the robot's planner of the run; left out, the run plans with the robot's planner."""
-    from dataclasses import replace
-
+def test_plan_uses_the_models_settings_or_the_file_given(tmp_path, monkeypatch, capsys):
+    """Without ``--settings`` the run plans and learns on with the settings the model saved; with a file, with
+    the file's (any subset, the rest the defaults): a new run from a model may be given other settings."""
     import sbl_engine.experiments.run as run
 
+    learned = tmp_path / "learned.yaml"
+    chosen = Settings.of(budget=80, explore_by="action")
+    save_model(run_learning(seed=0, max_actions=20, settings=chosen).agent.to_model(), learned)
     given = []
 
-    def recording(**settings):
-        given.append(settings["planner"])
-        return run_learning(**settings)
+    def recording(**arguments):
+        result = run_learning(**arguments)
+        given.append(result.agent.settings)
+        return result
 
     monkeypatch.setattr(run, "run_learning", recording)
-    argv = ["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--max-actions", "1", "--json"]
+    argv = ["plan", "--model", str(learned), "--goal-scene", "red-blue", "--max-actions", "1", "--json"]
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("beyond:\n  priority_learning: operator\n  success_rates: true\nplanner:\n  budget: 50\n")
     main(argv)
-    options = ["--magnitudes", "nearest", "--combinations", "2", "--support", "0.5", "--budget", "50"]
-    main([*argv, *options])
-    capsys.readouterr()
-    wanted = replace(run.ROBOT_PLANNER, magnitudes="nearest", combinations=2, support=0.5, budget=50)
-    assert given == [run.ROBOT_PLANNER, wanted]
+    main([*argv, "--settings", str(mine)])
+    figures = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert given == [chosen, Settings.of(priority_learning="operator", success_rates=True, budget=50)]
+    assert set(figures["creation_priority"]) == set(load_model(learned).actions)
 
 
-@pytest.mark.parametrize(
-    "bad", [["--budget", "0"], ["--support", "1.5"], ["--combinations", "x"], ["--magnitudes", "no"]]
-)
+@pytest.mark.parametrize("bad", [["--budget", "50"], ["--settings"], ["--approach"]])
 def test_bad_planner_options_exit_2_without_a_traceback(model_file, bad, capsys):
     with pytest.raises(SystemExit) as stopped:
         main(["plan", "--model", str(model_file), "--goal-scene", "red-blue", *bad])
@@ -118,97 +120,38 @@ def test_bad_planner_options_exit_2_without_a_traceback(model_file, bad, capsys)
     assert bad[0] in err and "Traceback" not in err
 
 
-def test_section_viii_switches_of_learn_reach_the_run(model_file, monkeypatch, capsys):
-    """``--branching``, ``--learn-priority``, ``--success-rates``, ``--forget``, ``--detour-ends-in-view``,
-    ``--approach`` and ``--step-check`` are ``sbl learn``'s: given, they reach the run; left out, the run learns on
-    as the paper's learner, with the robot's approach in view and its steps judged by their rules."""
-    import sbl_engine.experiments.run as run
-    from sbl_engine.learner.branching import Branching
-    from sbl_engine.learner.forgetting import Forgetting
-
-    given = []
-
-    def recording(**settings):
-        given.append({name: settings[name] for name in SWITCHES})
-        return run_learning(**settings)
-
-    monkeypatch.setattr(run, "run_learning", recording)
-    argv = ["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--max-actions", "1", "--json"]
-    main(argv)
-    switches = ["--branching", "--learn-priority", "operator", "--success-rates", "--forget"]
-    main(
-        [
-            *argv,
-            *switches,
-            "--forget-threshold",
-            "0.2",
-            "--forget-min-trials",
-            "5",
-            "--detour-ends-in-view",
-            "--approach",
-            "--step-check",
-            "forecast",
-        ]
-    )
-    figures = json.loads(capsys.readouterr().out.splitlines()[-1])
-    assert given[0] == {
-        "branching": None,
-        "priority_learning": None,
-        "success_rates": False,
-        "forgetting": None,
-        "detour_ends_in_view": False,
-        "approach": "in-view",
-        "step_check": "rules",
-    }
-    assert given[1] == {
-        "branching": Branching(),
-        "priority_learning": "operator",
-        "success_rates": True,
-        "forgetting": Forgetting(threshold=0.2, min_trials=5),
-        "detour_ends_in_view": True,
-        "approach": "any",
-        "step_check": "forecast",
-    }
-    assert set(figures["creation_priority"]) == set(load_model(model_file).actions)
+def test_a_bad_settings_file_exits_2_naming_its_line(model_file, tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("planner:\n  budget: -1\n", encoding="utf-8")
+    status = main(["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--settings", str(bad)])
+    error = capsys.readouterr().err
+    assert status == 2 and error.startswith(f"{bad}:2:11: ") and "Traceback" not in error
 
 
-SWITCHES = (
-    "branching",
-    "priority_learning",
-    "success_rates",
-    "forgetting",
-    "detour_ends_in_view",
-    "approach",
-    "step_check",
-)
-
-
-@pytest.mark.parametrize(("extra", "counted"), [([], False), (["--success-rates"], True)], ids=["without", "with"])
-def test_success_rates_go_on_counting_only_when_given_again(extra, counted, tmp_path):
-    """A model learned with ``--success-rates`` has every validation on some rule's record; ``sbl plan``
-    keeps that true only with the switch (without it the records stay as they were)."""
+@pytest.mark.parametrize(("rates", "counted"), [(False, False), (True, True)], ids=["without", "with"])
+def test_success_rates_go_on_counting_as_the_model_was_learned(rates, counted, tmp_path):
+    """A model learned with success rates has every validation on some rule's record; ``sbl plan`` goes on
+    with the model's settings, so the records keep counting; planning with settings that turn them off,
+    the records stay as they were."""
     learned = tmp_path / "rates.yaml"
-    save_model(run_learning(seed=2, max_actions=30, success_rates=True).agent.to_model(), learned)
+    save_model(run_learning(seed=2, max_actions=30, settings=Settings.of(success_rates=True)).agent.to_model(), learned)
     argv = ["plan", "--model", str(learned), "--goal-scene", "red-blue", "--max-actions", "45", "--json"]
+    off = tmp_path / "off.yaml"
+    off.write_text("beyond:\n  success_rates: false\n", encoding="utf-8")
     out = tmp_path / "planned.yaml"
     with contextlib.redirect_stdout(io.StringIO()):
-        main([*argv, *extra, "--out", str(out)])
+        main([*argv, *([] if rates else ["--settings", str(off)]), "--out", str(out)])
     model = load_model(out)
     trials = sum(rule.trials for rule in model.rules if not rule.abstract)
     assert model.learner.predictions > load_model(learned).learner.predictions
     assert (trials == model.learner.predictions) is counted
 
 
-def test_forgetting_tuned_without_forget_exits_2_naming_sbl_plan(model_file, capsys):
-    status = main(["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--forget-threshold", "0.5"])
-    error = capsys.readouterr().err
-    assert status == 2 and "sbl plan: --forget-threshold and --forget-min-trials need --forget" in error
-    assert "Traceback" not in error
-
-
 @pytest.mark.parametrize("command", ["learn", "plan"])
-def test_the_learned_creation_priority_is_one_line_of_the_summary(model_file, command, capsys):
+def test_the_learned_creation_priority_is_one_line_of_the_summary(model_file, command, capsys, tmp_path):
     argv = ["learn"] if command == "learn" else ["plan", "--model", str(model_file), "--goal-scene", "red-blue"]
-    main([*argv, "--max-actions", "1", "--learn-priority"])
+    learning = tmp_path / "priority.yaml"
+    learning.write_text("beyond:\n  priority_learning: action\n", encoding="utf-8")
+    main([*argv, "--max-actions", "1", "--settings", str(learning)])
     (line,) = [text for text in capsys.readouterr().out.splitlines() if text.startswith("creation priority learned: ")]
     assert all(f"{action} %" in line for action in load_model(model_file).actions)

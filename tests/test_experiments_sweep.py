@@ -24,11 +24,15 @@ from sbl_engine.experiments.sweep import (
     trials_of,
 )
 from sbl_engine.experiments.table import COLUMNS, PAPER_TABLE_2, markdown, table, table_json, write_report
+from sbl_engine.settings import Settings
 from sbl_rules import ModelError, __version__
 
 
 def _without_seconds(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    return [{key: value for key, value in result.items() if key != "seconds"} for result in results]
+    return [
+        {key: value for key, value in result.items() if key not in ("seconds", "environment_seconds")}
+        for result in results
+    ]
 
 
 def test_schedule_is_a_function_of_set_and_seed() -> None:
@@ -58,7 +62,10 @@ class _ByChanceUntil:
         self.threshold = threshold
         self.seeds: list[int] = []
 
-    def __call__(self, *, world: str, preset: str, seed: int, max_actions: int, goal: str, goal_after: int) -> dict:
+    def __call__(
+        self, *, world: str, preset: str, seed: int, max_actions: int, goal: str, goal_after: int, settings: Settings
+    ) -> dict:
+        assert settings.acting.until == "seen", "a trial is the paper's: it ends at the goal's first sighting"
         self.seeds.append(seed)
         chance = seed < self.threshold
         planned = not chance and seed % 2 == 1

@@ -20,13 +20,20 @@ from sbl_engine.learner import (
 from sbl_engine.learner import splitting as splitting_module
 from sbl_engine.prover.theorems import IdentityViolation
 from sbl_engine.semantics import holds, holds_on_pair
+from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, ModelError, Not, Observation, Prediction, Rule, WorldModel
 
+PAPER = Settings.of(
+    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
+)
+"""The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
+when seen, forecasts from each rule's last success."""
 
-def fresh(seed, pose=(1, 3, 0), **kwargs):
+
+def fresh(seed, pose=(1, 3, 0), settings=PAPER, **kwargs):
     world = SymbolicWorld(pose=pose)
-    return world, Agent(world, seed=seed, **kwargs)
+    return world, Agent(world, seed=seed, settings=settings, **kwargs)
 
 
 def test_the_same_seed_gives_the_same_life():
@@ -42,18 +49,23 @@ def test_the_same_seed_gives_the_same_life():
     assert other.to_model() != first.to_model()
 
 
-@pytest.mark.parametrize(("seed", "before", "after"), [(0, 150, 250), (3, 420, 180), (4, 37, 300)])
-def test_a_resumed_learner_goes_on_exactly_as_one_never_stopped(seed, before, after):
-    world, whole = fresh(seed)
+@pytest.mark.parametrize(
+    ("seed", "before", "after", "settings"),
+    [(0, 150, 250, PAPER), (3, 420, 180, PAPER), (4, 37, 300, PAPER), (4, 37, 300, Settings())],
+    ids=["0-paper", "3-paper", "4-paper", "4-robot"],
+)
+def test_a_resumed_learner_goes_on_exactly_as_one_never_stopped(seed, before, after, settings):
+    world, whole = fresh(seed, settings=settings)
     whole.set_goal(world.scene_at((0, 4, 4)))
     whole.run(before + after)
 
-    world, first = fresh(seed)
+    world, first = fresh(seed, settings=settings)
     first.set_goal(world.scene_at((0, 4, 4)))
     first.run(before)
     model, state = first.to_model(), first.state()
     restored = SymbolicWorld(pose=world.pose)
     resumed = Agent.resume(model, state, restored)
+    assert resumed.settings == settings
     assert resumed.state() == state and resumed.to_model() == model
     resumed.run(after)
     assert resumed.to_model() == whole.to_model()
@@ -108,7 +120,7 @@ def test_surprises_recede_as_learning_goes_on(seed):
 @pytest.mark.parametrize(("headings", "action_set"), [(4, "4"), (8, "6")])
 def test_verify_on_a_long_run_raises_nothing(headings, action_set):
     world = SymbolicWorld(headings=headings, action_set=action_set, pose=(1, 2, 0))
-    agent = Agent(world, seed=11, verify=True)
+    agent = Agent(world, seed=11, settings=PAPER.replace(verify=True))
     counters = agent.run(600)
     assert counters.splits > 10 and counters.refinements > 3 and counters.abstract_rules > 5
 
@@ -121,7 +133,7 @@ def test_verify_raises_on_a_violated_identity(monkeypatch):
         return first, Rule(second.id, second.conditions, second.action, rule.predictions, complement=rule.id)
 
     monkeypatch.setattr(splitting_module, "split", broken)
-    _, agent = fresh(0, verify=True)
+    _, agent = fresh(0, settings=PAPER.replace(verify=True))
     with pytest.raises(IdentityViolation, match="complements"):
         agent.run(200)
 

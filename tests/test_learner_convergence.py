@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 from sbl_engine.experiments.symbolic import grid_world
 from sbl_engine.learner import Agent, RuleBranched, Surprise
 from sbl_engine.prover import check_model
+from sbl_engine.settings import Settings
 
 
 @settings(max_examples=4, deadline=None, derandomize=True)
@@ -35,7 +36,7 @@ def test_surprises_recede_in_the_grid_that_hides_the_pose():
 
 
 def test_a_region_no_clause_divides_makes_the_pair_one_probabilistic_rule():
-    agent = Agent(grid_world("grid", 1), seed=1, verify=True)
+    agent = Agent(grid_world("grid", 1), seed=1, settings=Settings.of(verify=True))
     joined = []
     for _ in range(1500):
         joined.extend(event for event in agent.step() if isinstance(event, RuleBranched))

@@ -4,18 +4,26 @@ import math
 import subprocess
 import sys
 from collections import Counter
+from dataclasses import replace
+from typing import get_args
 
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+from pydantic import ValidationError
 
-from sbl_engine.cli.arguments import EXPLORE_BY as CLI_EXPLORE_BY
 from sbl_engine.learner import ActionChosen, Agent, Significance, action_effects, by_effect, effect_groups, futile
-from sbl_engine.learner.agent import EXPLORE_BY
 from sbl_engine.learner.effects import cosine
 from sbl_engine.learner.surprise import change
+from sbl_engine.settings import ActingSettings, Settings
 from sbl_engine.symbolic_world import SymbolicWorld
-from sbl_rules import DEFAULT_PRIORITY, ModelError, Observation
+from sbl_rules import DEFAULT_PRIORITY, Observation
+
+PAPER = Settings.of(
+    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
+)
+"""The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
+when seen, forecasts from each rule's last success."""
 
 
 def seen(size, x):
@@ -205,8 +213,9 @@ def test_while_a_goal_stands_an_action_tried_in_vain_is_not_drawn_again_from_the
 
 
 def set_a(seed, **settings):
+    """An agent in set A's world, with the paper's robot's settings but for ``settings``."""
     world = SymbolicWorld(headings=8, action_set="6", pose=(2, 3, 0))
-    return world, Agent(world, seed=seed, **settings)
+    return world, Agent(world, seed=seed, settings=PAPER.replace(**settings))
 
 
 @pytest.mark.parametrize("seed", [3, 4, 5, 6])
@@ -230,7 +239,12 @@ def test_without_a_goal_the_switch_changes_nothing():
     _, by_action = set_a(6)
     _, by_effect_agent = set_a(6, explore_by="effect")
     assert chosen(by_action, 150) == chosen(by_effect_agent, 150)
-    assert by_action.to_model() == by_effect_agent.to_model()
+    assert unsaid(by_action.to_model()) == unsaid(by_effect_agent.to_model())
+
+
+def unsaid(model):
+    """The model with its learner state's saved settings left out."""
+    return replace(model, learner=replace(model.learner, settings=None))
 
 
 def drives(explore_by, seed):
@@ -275,15 +289,20 @@ def test_the_same_seed_explores_by_effect_the_same_way():
     assert first.state() == second.state()
 
 
-def test_the_choices_of_the_cli_are_the_agents():
-    assert set(CLI_EXPLORE_BY) == set(EXPLORE_BY)
-    with pytest.raises(ModelError, match="explore_by"):
+def test_the_choices_are_the_settings():
+    assert set(get_args(ActingSettings.model_fields["explore_by"].annotation)) == {"effect", "action"}
+    assert Settings().acting.explore_by == "effect"
+    with pytest.raises(ValidationError, match="explore_by"):
         set_a(1, explore_by="label")
 
 
-def test_sbl_learn_rejects_an_unknown_explore_by():
+def test_sbl_learn_rejects_an_unknown_explore_by(tmp_path):
+    path = tmp_path / "label.yaml"
+    path.write_text("acting:\n  explore_by: label\n")
     result = subprocess.run(
-        [sys.executable, "-m", "sbl_engine.cli", "learn", "--explore-by", "label"], capture_output=True, text=True
+        [sys.executable, "-m", "sbl_engine.cli", "learn", "--settings", str(path), "--max-actions", "1"],
+        capture_output=True,
+        text=True,
     )
     assert result.returncode == 2
-    assert "--explore-by" in result.stderr and "Traceback" not in result.stderr
+    assert "acting.explore_by" in result.stderr and "Traceback" not in result.stderr

@@ -1,25 +1,26 @@
 """How reasons are chosen: the paper's candidates and its first, the switch, and creation of the next change."""
 
-import argparse
 import subprocess
 import sys
+from typing import get_args
 
 import pytest
 from hypothesis import given, settings
+from pydantic import ValidationError
 
-from sbl_engine.cli.arguments import REASONS as CLI_REASONS
-from sbl_engine.cli.learn import register
 from sbl_engine.learner import Agent
-from sbl_engine.learner.agent import REASONS
 from sbl_engine.learner.creation import candidates
 from sbl_engine.learner.cycle import Learner
 from sbl_engine.learner.memory import RuleMemory
 from sbl_engine.learner.splitting import SplitResult, split_on_surprise
 from sbl_engine.learner.surprise import candidate_reasons, changes, reason
 from sbl_engine.semantics import condition_holds
+from sbl_engine.settings import LearnerSettings, Settings, parse_settings
 from sbl_engine.symbolic_world import SymbolicWorld
-from sbl_rules import DEFAULT_PRIORITY, Condition, ModelError, Observation, Prediction, Rule
+from sbl_rules import DEFAULT_PRIORITY, Condition, Observation, Prediction, Rule
 from sbl_rules.strategies import observations
+
+REASONS = get_args(LearnerSettings.model_fields["reasons"].annotation)
 
 
 def _wall(x: int, floor: bool) -> Observation:
@@ -71,7 +72,7 @@ def test_the_switch_chooses_the_papers_reasons_or_the_consistent_ones_each_deter
     for reasons in REASONS:
         lives = []
         for _ in range(2):
-            agent = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=3, reasons=reasons)
+            agent = Agent(SymbolicWorld(pose=(1, 3, 0)), seed=3, settings=Settings.of(reasons=reasons))
             agent.run(150)
             lives.append(agent.to_model())
         assert lives[0] == lives[1]
@@ -79,19 +80,20 @@ def test_the_switch_chooses_the_papers_reasons_or_the_consistent_ones_each_deter
     assert models["evidence"].rules != models["first"].rules
 
 
-def test_the_choices_of_the_cli_are_the_agents_and_a_bad_one_exits_2():
-    assert set(CLI_REASONS) == set(REASONS) and CLI_REASONS[0] == "evidence"
-    with pytest.raises(ModelError, match="reasons"):
-        Agent(SymbolicWorld(pose=(1, 3, 0)), seed=3, reasons="last")
-    parser = argparse.ArgumentParser()
-    register(parser.add_subparsers())
-    assert parser.parse_args(["learn"]).reasons == "evidence"
-    assert parser.parse_args(["learn", "--reasons", "first"]).reasons == "first"
+def test_the_choices_are_the_settings_and_a_bad_one_exits_2(tmp_path):
+    assert set(REASONS) == {"evidence", "first"} and Settings().learner.reasons == "evidence"
+    assert Agent(SymbolicWorld(pose=(1, 3, 0)), seed=3).settings.learner.reasons == "evidence"
+    assert parse_settings("learner:\n  reasons: first\n").learner.reasons == "first"
+    assert parse_settings("planner:\n  budget: 9\n").learner.reasons == "evidence"
+    with pytest.raises(ValidationError, match="reasons"):
+        Settings.of(reasons="last")
     for bad in ("last", "separating"):
+        path = tmp_path / f"{bad}.yaml"
+        path.write_text(f"learner:\n  reasons: {bad}\n")
         result = subprocess.run(
-            [sys.executable, "-m", "sbl_engine.cli", "plan", "--model", "m.yaml", "--reasons", bad],
+            [sys.executable, "-m", "sbl_engine.cli", "learn", "--settings", str(path), "--max-actions", "1"],
             capture_output=True,
             text=True,
         )
         assert result.returncode == 2
-        assert "--reasons" in result.stderr and "Traceback" not in result.stderr
+        assert "learner.reasons" in result.stderr and "Traceback" not in result.stderr

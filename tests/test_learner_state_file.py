@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from sbl_engine.learner import Agent
+from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import Condition, ModelError, WorldModel
 from sbl_rules.io import dumps, dumps_yaml, load_model, loads, save_model
@@ -19,10 +20,15 @@ FORMATS = ("yaml", "json", "sbl")
 SNAPSHOT = (7, 24, 20)
 """A life (seed, steps, goal after) that ends with a goal, a planning failure and a failed transition."""
 
+PAPER = Settings.of(
+    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
+)
+"""The paper's robot: every action drawn alike, no step towards a nearest forecast, a goal reached when seen."""
+
 
 def fresh(seed: int, pose: tuple[int, int, int] = (1, 3, 0)) -> tuple[SymbolicWorld, Agent]:
     world = SymbolicWorld(pose=pose)
-    return world, Agent(world, seed=seed, world="symbolic")
+    return world, Agent(world, seed=seed, world="symbolic", settings=PAPER)
 
 
 def life(seed: int, steps: int, goal_at: int) -> tuple[SymbolicWorld, Agent]:
@@ -149,9 +155,10 @@ def test_the_example_learned_model_is_canonical_and_resumes():
     state = model.learner
     assert state is not None and state.goal_scene is not None and state.failed_transitions
     assert state.plan_failed_model is not None and state.rng_state >= 2**64
+    assert Settings.from_data(state.settings) == PAPER
     world = SymbolicWorld(pose=(4, 3, 6))
     assert world.observe() == state.observation
     resumed = Agent.resume(model, environment=world)
-    assert resumed.to_model() == model
+    assert resumed.settings == PAPER and resumed.to_model() == model
     resumed.run(10)
     assert resumed.state().actions == state.actions + 10

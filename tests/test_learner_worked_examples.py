@@ -9,12 +9,25 @@ order the rules are learned; the paper numbers them differently.
 import pytest
 
 from sbl_engine.learner import Agent, RuleAbstracted, RuleCreated, RuleRefined, RuleSplit
+from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, Not, Or, Prediction
 
 RED = Condition("RedWall", "%")
 FLOOR = Condition("WhiteFloor", "%")
 CLOSE = Condition("RedWall", ">", 3000)
+
+PAPER = Settings.of(
+    explore_by="action",
+    approach="off",
+    step_check="forecast",
+    until="seen",
+    magnitudes="last",
+    combinations=4,
+    verify=True,
+)
+"""The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
+when seen, forecasts from each rule's last success; the prover checks every step of learning."""
 
 
 class Script:
@@ -34,7 +47,7 @@ def run():
     world = SymbolicWorld(pose=(2, 4, 0))
     forward, backward = world.label("forward"), world.label("backward")
     script = [forward, backward, backward, backward, forward, forward, forward, forward, forward, backward]
-    agent = Agent(world, operator=Script(script), verify=True)
+    agent = Agent(world, operator=Script(script), settings=PAPER)
     events = [agent.step() for _ in script]
     return agent, events, forward, backward
 

@@ -28,9 +28,8 @@ from sbl_engine.planning import (
     forecast_appearing,
     search,
     settled,
-    supported,
-    transition_support,
 )
+from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, ModelError, Not, Observation, Or, Prediction, Rule, WorldModel
 from sbl_rules.strategies import observations
@@ -40,6 +39,15 @@ NEARER = Observation({"RedWall": (4800, 160, 70), "WhiteFloor": (3000, 160, 200)
 NEAR = Observation({"RedWall": (6000, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 20})
 FULL = Observation({"RedWall": (7200, 160, 70)}, {"Range": 10})
 RED, FLOOR = Condition("RedWall", "%"), Condition("WhiteFloor", "%")
+
+PAPER = Settings.of(
+    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
+)
+"""The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
+when seen, forecasts from each rule's last success."""
+
+BY_PLAN = PAPER.replace(until="plan")
+"""The paper's robot, reaching a goal only by plan."""
 
 
 def grow(rule_id="1", instance=(FAR, NEARER)):
@@ -172,36 +180,6 @@ def test_an_abstract_rule_supplies_a_transition_the_pairs_hide():
     assert plan.actions == ("F",) and plan.steps[0].rules == ("1", "5")
     assert plan.steps[0].expected.features == FULL.features
     assert find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=PlannerSettings(abstract=False)) is None
-
-
-def test_an_abstract_rule_is_hoped_for_only_where_the_remembered_instances_saw_its_transition():
-    rule_1, rule_3, rule_5 = floor_pair()
-    goal = GoalScene(FULL)
-    stayed = (NEAR, "F", Observation({"RedWall": (7000, 160, 70), "WhiteFloor": (2900, 160, 200)}, {"Range": 12}))
-    vanished = (NEAR, "F", FULL)
-    elsewhere = (FULL, "B", NEAR)
-    hoping = PlannerSettings(support=0.5)
-    assert transition_support(rule_5, [(b, a) for b, _, a in (stayed, stayed, vanished)]) == (1, 3)
-    assert find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=hoping, experience=[stayed] * 2) is None
-    for experience in ([stayed, vanished], [vanished], [elsewhere], []):
-        plan = find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=hoping, experience=experience)
-        assert plan is not None and plan.steps[0].rules == ("1", "5")
-    paper = find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), experience=[stayed] * 2)
-    assert paper is not None and paper.steps[0].rules == ("1", "5")
-    with pytest.raises(ValueError, match="support"):
-        PlannerSettings(support=1.5)
-
-
-@given(observations(), observations(), observations(), observations())
-@settings(max_examples=60, deadline=None)
-def test_support_asks_less_of_a_hope_as_its_least_share_falls(first, second, third, fourth):
-    _, _, rule_5 = floor_pair()
-    instances = [(first, second), (second, third), (third, fourth), (fourth, first)]
-    happened, held = transition_support(rule_5, instances)
-    assert 0 <= happened <= held <= len(instances)
-    verdicts = [supported(rule_5, instances, least) for least in (1.0, 0.75, 0.5, 0.25, 0.0)]
-    assert verdicts == sorted(verdicts) and verdicts[-1]
-    assert verdicts[0] == (happened == held)
 
 
 def test_a_goal_already_reached_needs_no_step():
@@ -396,7 +374,7 @@ STARTS = [(2, 3, 0), (0, 0, 2), (4, 5, 4)]
 @pytest.fixture(scope="module", params=[0, 1])
 def learned(request):
     world = SymbolicWorld(pose=(2, 3, 0))
-    agent = Agent(world, seed=request.param)
+    agent = Agent(world, seed=request.param, settings=PAPER)
     agent.run(400)
     return world, agent
 
@@ -450,7 +428,7 @@ def test_a_goal_clause_is_reached(learned):
 
 def test_a_goal_given_before_learning_is_reached_in_the_end():
     world = SymbolicWorld(pose=(2, 3, 0))
-    agent = Agent(world, seed=5, goal=world.scene_at((3, 2, 2)))
+    agent = Agent(world, seed=5, goal=world.scene_at((3, 2, 2)), settings=PAPER)
     agent.run(1500, until_goal=True)
     assert agent.goal is None and agent.counters.goals_reached == 1
 
@@ -463,7 +441,7 @@ def test_a_custom_matcher_decides_when_a_scene_is_seen():
         calls.append(observation)
         return observation == scene
 
-    agent = Agent(world, seed=1, matcher=exact, goal=world.scene_at((2, 2, 0)))
+    agent = Agent(world, seed=1, matcher=exact, goal=world.scene_at((2, 2, 0)), settings=PAPER)
     agent.run(400, until_goal=True)
     assert agent.goal is None and calls
     assert world.observe() == world.scene_at((2, 2, 0))
@@ -506,7 +484,7 @@ def corridor_agent(growth: list[int]) -> tuple[Agent, list[object]]:
     it has no last success), given the goal of a wall twice as large."""
     moves_right = Rule("2", RED, "F", Prediction("RedWall", "x>"))
     model = WorldModel(actions=("F", "B"), rules=(grow("1", (FAR, NEARER)), moves_right))
-    agent = Agent(Corridor(growth), model=model, seed=0)
+    agent = Agent(Corridor(growth), model=model, seed=0, settings=PAPER)
     events: list[object] = []
     agent.subscribe(events.append)
     agent.set_goal(Observation({"RedWall": (7200, 160, 70)}))
@@ -557,7 +535,7 @@ def test_a_step_after_which_the_next_cannot_be_taken_is_not_planned_again_from_t
     near_only = And(RED, Condition("Range", "<", 30))
     forward = Rule("1", near_only, "F", Prediction("RedWall", ">"), before_past=FAR, after_past=NEARER)
     back = Rule("2", RED, "B", Prediction("Range", "<", 30))
-    agent = Agent(Wedged(), model=WorldModel(actions=("F", "B"), rules=(forward, back)), seed=0)
+    agent = Agent(Wedged(), model=WorldModel(actions=("F", "B"), rules=(forward, back)), seed=0, settings=PAPER)
     events: list[object] = []
     agent.subscribe(events.append)
     agent.set_goal(Observation({"RedWall": (7200, 160, 70)}))
@@ -577,7 +555,7 @@ def test_a_plan_whose_next_rules_learning_changed_is_dropped_but_its_step_not_av
         Rule("1", RED, "F", Prediction("RedWall", ">"), before_past=FAR, after_past=near),
         Rule("3", RED, "F", Prediction("Range", "<"), before_past=FAR, after_past=near),
     )
-    agent = Agent(Wedged(), model=WorldModel(actions=("F", "B"), rules=rules), seed=0, reach_by_plan=True)
+    agent = Agent(Wedged(), model=WorldModel(actions=("F", "B"), rules=rules), seed=0, settings=BY_PLAN)
     events: list[object] = []
     agent.subscribe(events.append)
     agent.set_goal(Observation({"RedWall": (7200, 160, 70)}))
@@ -593,7 +571,7 @@ def test_a_plan_whose_next_rules_learning_changed_is_dropped_but_its_step_not_av
 
 def test_a_goal_seen_without_a_plan_stays_the_goal_until_a_plan_reaches_it():
     world = SymbolicWorld(pose=(2, 3, 0))
-    agent = Agent(world, seed=0, reach_by_plan=True)
+    agent = Agent(world, seed=0, settings=BY_PLAN)
     agent.run(400)
     events: list[object] = []
     agent.subscribe(events.append)
@@ -611,7 +589,7 @@ def test_a_goal_seen_without_a_plan_stays_the_goal_until_a_plan_reaches_it():
 
 def test_with_no_plan_the_next_action_is_exploration():
     world = SymbolicWorld(pose=(2, 3, 0))
-    agent = Agent(world, seed=0)
+    agent = Agent(world, seed=0, settings=PAPER)
     goal = world.scene_at((0, 0, 2))
     assert goal != world.observe()
     agent.set_goal(goal)
@@ -621,9 +599,9 @@ def test_with_no_plan_the_next_action_is_exploration():
     assert [e.source for e in chosen] == ["explore"] and agent.plan is None
 
 
-def test_without_reach_by_plan_a_goal_in_view_is_reached_at_once():
+def test_until_seen_a_goal_in_view_is_reached_at_once():
     world = SymbolicWorld(pose=(2, 3, 0))
-    agent = Agent(world, seed=0)
+    agent = Agent(world, seed=0, settings=PAPER)
     agent.run(40)
     events: list[object] = []
     agent.subscribe(events.append)

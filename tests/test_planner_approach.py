@@ -1,15 +1,20 @@
 """A search that finds no plan still tells the way to its forecast estimated nearest the goal
 (``SearchResult.closest``) and to the nearest that keeps the goal scene in view (``closest_in_view``), and an
-agent with ``approach="any"`` or ``"in-view"`` explores along the one it is given."""
+agent with ``approach="in-view"`` explores along the latter."""
+
+from dataclasses import replace
 
 import pytest
 from hypothesis import given, settings
+from pydantic import ValidationError
 
 from sbl_engine.learner import ActionChosen, Agent, PlanNotFound
+from sbl_engine.learner.agent import planner_settings
 from sbl_engine.learner.evidence import Experience
 from sbl_engine.planning import GoalScene, PlannerSettings, search
+from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
-from sbl_rules import Condition, ModelError, Observation, Prediction, Rule
+from sbl_rules import Condition, Observation, Prediction, Rule
 from sbl_rules.strategies import observations
 
 RED = Condition("RedWall", "%")
@@ -25,6 +30,12 @@ APPROACH = [
     Rule("3", RED, "R", Prediction("RedWall", "x<"), before_past=_wall(1000), after_past=_wall(1000, 140)),
 ]
 FAR_GOAL = GoalScene(_wall(12000))
+
+PAPER = Settings.of(
+    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
+)
+"""The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
+when seen, forecasts from each rule's last success."""
 
 
 def test_a_search_out_of_budget_gives_the_way_to_its_nearest_forecast():
@@ -89,35 +100,30 @@ def test_the_way_ends_nearer_than_it_starts_and_counts_on_nothing_unseen(start, 
 def _far_goal_agent(approach, start=(0, 0, 0), at=(4, 5, 4)):
     """An agent that learned the symbolic world, put at ``start`` and given the scene at ``at``, beyond any
     plan its tiny budget can find (from the default start, facing the red wall, the scene's green wall is
-    out of view)."""
+    out of view); with the search's settings."""
     world = SymbolicWorld(pose=(2, 3, 0))
-    learner = Agent(world, seed=2)
+    chosen = PAPER.replace(budget=2, approach=approach)
+    learner = Agent(world, seed=2, settings=chosen)
     learner.run(200)
     goal = world.scene_at(at)
     world.pose = start
     learner.observe()
-    tight = PlannerSettings(budget=2)
-    agent = Agent.resume(learner.to_model(), learner.state(), world, planner=tight, approach=approach)
+    agent = Agent.resume(learner.to_model(), learner.state(), world)
+    assert agent.settings == chosen
     agent.set_goal(goal)
+    tight = planner_settings(agent.settings)
+    assert tight == PlannerSettings(budget=2)
     return agent, goal, tight
-
-
-def test_at_a_failed_search_the_agent_explores_along_the_way_to_the_nearest_forecast():
-    agent, goal, tight = _far_goal_agent(approach="any")
-    found = _search_from(agent, goal, tight)
-    assert found.plan is None and found.closest is not None
-    events = agent.step()
-    (chosen,) = [e for e in events if isinstance(e, ActionChosen)]
-    assert any(isinstance(e, PlanNotFound) for e in events)
-    assert chosen.source == "explore" and chosen.action == found.closest.steps[0].action
 
 
 def test_a_failed_search_is_a_setback_with_or_without_approach():
     """The switch changes which action follows a failed search, not how failures are counted."""
-    plain, _, _ = _far_goal_agent(approach="off")
-    toward, _, _ = _far_goal_agent(approach="any")
-    plain.step()
-    toward.step()
+    plain, _, _ = _far_goal_agent(approach="off", start=(0, 5, 0), at=(0, 1, 0))
+    toward, goal, tight = _far_goal_agent(approach="in-view", start=(0, 5, 0), at=(0, 1, 0))
+    assert _search_from(toward, goal, tight).closest_in_view is not None
+    plain_events, toward_events = plain.step(), toward.step()
+    assert any(isinstance(e, PlanNotFound) for e in plain_events)
+    assert any(isinstance(e, PlanNotFound) for e in toward_events)
     assert plain.state().setbacks == toward.state().setbacks == 1
 
 
@@ -128,7 +134,7 @@ def test_with_the_goal_scene_in_view_the_way_in_view_is_the_nearest_way():
 
 def test_without_the_goal_scene_in_view_a_turn_from_walls_it_has_not_is_no_way_in_view():
     """Facing a green wall, with the scene's red one out of view: turning the green wall out of view is
-    estimated a step nearer (one feature fewer that the scene has not), and is a way only for ``any``."""
+    estimated a step nearer (one feature fewer that the scene has not): a way, but none in view."""
     green = Observation({"GreenWall": (3000, 160, 70)})
     turn = Rule(
         "1",
@@ -179,12 +185,10 @@ def test_with_the_goal_scene_out_of_view_the_agent_approaching_in_view_draws_as_
     found = _search_from(agent, goal, tight)
     assert found.closest is not None and found.closest_in_view is None
     plain, _, _ = _far_goal_agent(approach="off")
-    toward, _, _ = _far_goal_agent(approach="any")
-    assert toward.observation == agent.observation
-    assert _first_action(toward).action == found.closest.steps[0].action
+    assert plain.observation == agent.observation
     chosen, drawn = _first_action(agent), _first_action(plain)
     assert (chosen.source, chosen.action) == ("explore", drawn.action)
-    assert agent.state() == plain.state()
+    assert replace(agent.state(), settings=None) == replace(plain.state(), settings=None)
 
 
 def test_with_the_goal_scene_in_view_the_agent_approaching_in_view_steps_along_the_way_in_view():
@@ -197,6 +201,7 @@ def test_with_the_goal_scene_in_view_the_agent_approaching_in_view_steps_along_t
     assert chosen.action == SymbolicWorld().label("forward")
 
 
-def test_an_unknown_approach_is_refused():
-    with pytest.raises(ModelError, match="unknown approach"):
-        Agent(SymbolicWorld(), approach=True)
+@pytest.mark.parametrize("approach", [True, "any", "on"])
+def test_an_unknown_approach_is_refused(approach):
+    with pytest.raises(ValidationError, match="approach"):
+        Settings.of(approach=approach)

@@ -36,7 +36,16 @@ from sbl_engine.reporting import (
     format_event,
     read_trace,
 )
-from sbl_engine.reporting.plot import CURVES, PLOT_SIZE, nice_ticks, plot_points, plot_trace, render_plot, write_plot
+from sbl_engine.reporting.plot import (
+    CURVES,
+    PLOT_SIZE,
+    goal_marks,
+    nice_ticks,
+    plot_points,
+    plot_trace,
+    render_plot,
+    write_plot,
+)
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import Observation
 from sbl_rules.notation import parse_rule
@@ -279,11 +288,38 @@ def test_the_plot_is_a_png_of_the_expected_size_with_the_same_bytes_each_time(tm
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
 
-def test_plotting_a_trace_is_plotting_its_counters(tmp_path, life):
+def test_plotting_a_trace_is_plotting_its_counters_with_the_goals_marks(tmp_path, life):
     path, _, counters, _ = life
     plot_trace(path, tmp_path / "trace.png")
-    write_plot(tmp_path / "counters.png", counters)
+    marks = goal_marks(read_trace(path))
+    assert marks and marks[0] == (80, "goal assigned")
+    write_plot(tmp_path / "counters.png", counters, marks=marks)
     assert (tmp_path / "trace.png").read_bytes() == (tmp_path / "counters.png").read_bytes()
+    write_plot(tmp_path / "unmarked.png", counters)
+    assert (tmp_path / "unmarked.png").read_bytes() != (tmp_path / "trace.png").read_bytes()
+
+
+def test_goal_marks_name_the_scene_and_say_when_a_plan_reached_it():
+    records = [
+        {"step": 59, "event": "GoalSet", "goal": {"scene": {}, "name": "red-blue"}},
+        {"step": 70, "event": "GoalReached", "goal": {"scene": {}, "name": "red-blue"}, "by_plan": True},
+        {"step": 80, "event": "GoalSet", "goal": None},
+        {"step": 90, "event": "GoalSet", "goal": {"condition": "(OBJ1, >, 5)"}},
+    ]
+    assert goal_marks(records) == [
+        (59, "goal red-blue assigned"),
+        (71, "goal red-blue reached by plan"),
+        (90, "goal assigned"),
+    ]
+
+
+def test_a_mark_is_drawn_where_its_action_is_and_the_axis_ends_with_the_run():
+    series = cumulative([(2, 0, 0)] * 137)
+    plain, marked = render_plot(series), render_plot(series, marks=[(100, "goal assigned")])
+    changed = np.flatnonzero((plain != marked).any(axis=2).any(axis=0))
+    x = plot_points(series)["predictions"][99][0]
+    assert changed.size and min(abs(column - x) for column in changed) <= 1
+    assert plot_points(series)["predictions"][-1][0] == PLOT_SIZE[0] - 30, "the last action is at the axis' end"
 
 
 @settings(max_examples=25, deadline=None)

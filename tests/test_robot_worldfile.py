@@ -214,11 +214,11 @@ def test_the_committed_world_schema_is_current():
     assert json.loads(committed) == world_json_schema()
 
 
-def test_the_schema_script_checks_and_writes_both_schemas(tmp_path):
+def test_the_schema_script_checks_and_writes_every_schema(tmp_path):
     script = [sys.executable, str(ROOT / "scripts" / "generate_schemas.py")]
     assert subprocess.run([*script, "--check"], capture_output=True, check=False).returncode == 0
     stale = subprocess.run([*script, "--check", "--dir", str(tmp_path)], capture_output=True, text=True, check=False)
-    assert stale.returncode == 1 and stale.stdout.count("out of date") == 2
+    assert stale.returncode == 1 and stale.stdout.count("out of date") == 3
     subprocess.run([*script, "--dir", str(tmp_path)], capture_output=True, check=True)
     assert (tmp_path / WORLD_SCHEMA_FILE).read_text(encoding="utf-8") == world_schema_text()
     assert (tmp_path / "world-model.schema.json").read_text(encoding="utf-8") == (

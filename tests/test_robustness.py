@@ -16,8 +16,9 @@ from sbl_engine.experiments.robustness import (
     run_scenario,
     summarise,
 )
-from sbl_engine.learner import Agent
+from sbl_engine.learner import Agent, RuleForgotten
 from sbl_engine.robot import Pose, RobotEnvironment, RobotError, Simulator, load_world
+from sbl_engine.settings import Settings
 from sbl_rules import ModelError
 
 BOX = load_world("box")
@@ -194,6 +195,18 @@ def test_every_scenario_runs_on_a_short_schedule_and_reports_consistent_numbers(
         g["reached_at"] for g in (run["goal"], run["next_goal"]) if g and g["by_plan"] and g["reached_at"] > change
     ]
     assert run["recovery"] == (reached[0] - change if reached else None)
+
+
+def test_a_scenario_runs_with_the_settings_it_is_given():
+    """Forgetting every rule surprised once is a setting, and only a run given it forgets."""
+    spec = shrunk(SCENARIOS["repaint"])
+    eager = Settings.of(forget=True, forget_threshold=1.0, forget_min_trials=1)
+    counts = []
+    for settings in (None, eager):
+        forgotten = []
+        run_scenario(spec, 1, settings=settings, on_event=lambda event, seen=forgotten: seen.append(event))
+        counts.append(sum(isinstance(event, RuleForgotten) for event in forgotten))
+    assert counts[0] == 0 < counts[1]
 
 
 def test_a_run_and_its_control_agree_until_the_change_and_a_seed_gives_the_same_numbers():

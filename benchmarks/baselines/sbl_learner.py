@@ -3,9 +3,10 @@
 The robot and the agent are built as :func:`sbl_engine.experiments.run.run_learning`
 builds them (the preset's actions, sensors, priority and selection; the
 robot's noise thresholds; its goal test as the scene matcher; set E's scripted
-operator), and the first goal scene is perceived before the agent's first
-look, as there; so with one goal the agent acts exactly as ``run_learning``
-with ``goal_after=0`` does (a test checks it).
+operator; the robot's settings, with :data:`SETTINGS`), and the first goal scene
+is perceived before the agent's first look, as there; so with one goal the agent
+acts exactly as ``run_learning(..., settings=SETTINGS)`` with ``goal_after=0``
+does (a test checks it).
 
 A leg is reached when the goal is seen at the end of a plan's action
 (``GoalReached.by_plan``). When it is seen by chance first, the agent has no
@@ -19,15 +20,21 @@ from dataclasses import dataclass
 from functools import partial
 
 from sbl_engine.experiments.presets import Preset, preset
-from sbl_engine.experiments.run import ROBOT_PLANNER, Robot, environment_for, robot_significance, scripted_operator
+from sbl_engine.experiments.run import Robot, environment_for, robot_significance, scripted_operator
 from sbl_engine.learner import Agent, Event, GoalReached, NoChange, PlanFound, Surprise
 from sbl_engine.planning.goals import GoalScene
 from sbl_engine.robot.goals import sees_goal
+from sbl_engine.settings import Settings
 from sbl_rules import Observation
 
 from .legs import Leg, pose_tuple
 
-__all__ = ["SblRun", "sbl_agent", "sbl_legs"]
+__all__ = ["SETTINGS", "SblRun", "sbl_agent", "sbl_legs"]
+
+SETTINGS = Settings.of(until="seen")
+"""The SBL agent's settings: the robot's, but a goal is reached whenever it is seen, by plan or not, so that a
+leg can tell the first sighting from the plan that reaches the goal (the goal cleared at a sighting by
+chance is given again, see the module docstring)."""
 
 
 def _sees(robot: Robot, observation: Observation, scene: Observation) -> bool:
@@ -35,7 +42,8 @@ def _sees(robot: Robot, observation: Observation, scene: Observation) -> bool:
 
 
 def sbl_agent(robot: Robot, chosen: Preset, seed: int) -> Agent:
-    """The agent ``run_learning`` would make for ``robot`` (a goal-scene run, no model to resume)."""
+    """The agent ``run_learning`` would make for ``robot`` with :data:`SETTINGS` (a goal-scene run, no model to
+    resume)."""
     operator = scripted_operator(seed) if chosen.selection == "human" else None
     return Agent(
         robot,  # type: ignore[arg-type]
@@ -46,7 +54,7 @@ def sbl_agent(robot: Robot, chosen: Preset, seed: int) -> Agent:
         significance=robot_significance(robot),
         matcher=partial(_sees, robot),
         world=robot.world.name,
-        planner=ROBOT_PLANNER,
+        settings=SETTINGS,
     )
 
 

@@ -50,7 +50,6 @@ class DemoSettings:
     goal: str = "red-blue"
     goal_after: int = 60
     max_actions: int = 200
-    reach_by_plan: bool = True
 
 
 DEMO = DemoSettings()
@@ -153,7 +152,6 @@ def _one_run(settings: DemoSettings, seed: int) -> tuple[float, float, int, list
         goal=settings.goal,
         goal_after=settings.goal_after,
         on_event=on_event,
-        reach_by_plan=settings.reach_by_plan,
     )
     end, cpu = time.perf_counter(), time.process_time() - cpu
     cycles = [(later - earlier) * 1e3 for earlier, later in zip(stamps, [*stamps[1:], end], strict=True)]

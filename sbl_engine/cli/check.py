@@ -1,15 +1,16 @@
-"""``sbl check FILE...``: validate world-model files and world files, every problem located.
+"""``sbl check FILE...``: validate world-model, world and settings files, every problem located.
 
 ::
 
-    sbl check models/box.yaml models/box.json rules.sbl worlds/box.yaml
+    sbl check models/box.yaml models/box.json rules.sbl worlds/box.yaml mine-settings.yaml
 
 The extension says how a file is written (``.yaml``/``.yml``, ``.json``,
 ``.sbl``); its content says what it is. A YAML or JSON file whose top-level
 mapping has ``sbl: world-model`` is a world-model file; one with
-``kind: world`` is a world file (a simulated box, ``docs/robot.md``); a
-``.sbl`` file is always a world model. Anything else is reported as neither,
-naming both tags.
+``kind: world`` is a world file (a simulated box, ``docs/robot.md``); one with
+``kind: settings`` a settings file (``sbl settings``; an unknown or misspelt key
+is an error); a ``.sbl`` file is always a world model. Anything else is reported
+as neither, naming the tags.
 
 Prints one line per problem, ``FILE:LINE:COL: message``, and ``FILE: ok`` for
 each valid file (nothing with ``-q``), all on standard output. Exit status 0
@@ -48,11 +49,12 @@ __all__ = ["CHECKERS", "Checker", "FileKind", "check_file", "file_kind", "prove_
 Checker = Callable[[WorldModel, str], list[Problem]]
 """A per-model verifier: ``(model, source) -> problems`` (empty when the model passes)."""
 
-FileKind = Literal["model", "world"]
-"""What a file holds: a world model of rules, or a world for the simulated robot."""
+FileKind = Literal["model", "world", "settings"]
+"""What a file holds: a world model of rules, a world for the simulated robot, or settings."""
 
 _MODEL_TAG = "sbl: world-model"
 _WORLD_TAG = "kind: world"
+_SETTINGS_TAG = "kind: settings"
 
 
 def prove_pairs(model: WorldModel, source: str) -> list[Problem]:
@@ -73,27 +75,30 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     """Add ``check`` to the ``sbl`` parser."""
     parser = subparsers.add_parser(
         "check",
-        help="validate world-model files (.yaml, .yml, .json, .sbl) and world files",
-        description="Validate world-model files and world files, told apart by their content "
-        f"({_MODEL_TAG} or {_WORLD_TAG}): print FILE:LINE:COL: message for each problem and "
+        help="validate world-model files (.yaml, .yml, .json, .sbl), world files and settings files",
+        description="Validate world-model files, world files and settings files, told apart by their content "
+        f"({_MODEL_TAG}, {_WORLD_TAG} or {_SETTINGS_TAG}): print FILE:LINE:COL: message for each problem and "
         "FILE: ok for each valid file; exit 0 when all are valid, 1 otherwise.",
     )
-    parser.add_argument("files", nargs="+", metavar="FILE", help="a world-model file or a world file")
+    parser.add_argument("files", nargs="+", metavar="FILE", help="a world-model, world or settings file")
     parser.add_argument("-q", "--quiet", action="store_true", help="print problems only, no 'FILE: ok' lines")
     parser.set_defaults(handler=run)
 
 
 def file_kind(data: object, locator: Locator) -> FileKind:
-    """Whether located ``data`` is a world-model file or a world file, by its top-level tag.
+    """Whether located ``data`` is a world-model, world or settings file, by its top-level tag.
 
     A mapping with an ``sbl`` key is a model (whatever its value: the model
-    reader says what is wrong with it), one with a ``kind`` key a world.
+    reader says what is wrong with it), one with ``kind: settings`` settings, one with
+    another ``kind`` a world.
 
     Raises:
         ModelFileError: the data is neither, located at its top.
     """
     if isinstance(data, dict) and "sbl" in data:
         return "model"
+    if isinstance(data, dict) and data.get("kind") == "settings":
+        return "settings"
     if isinstance(data, dict) and "kind" in data:
         return "world"
     if isinstance(data, dict):
@@ -108,7 +113,7 @@ def file_kind(data: object, locator: Locator) -> FileKind:
 
 
 def _load(path: str) -> WorldModel | None:
-    """The model in the file ``path``, or ``None`` for a valid world file.
+    """The model in the file ``path``, or ``None`` for a valid world or settings file.
 
     Raises:
         LocatedError: the file cannot be read, is neither kind, or is not valid.
@@ -119,8 +124,14 @@ def _load(path: str) -> WorldModel | None:
     if syntax == "sbl":
         return loads(text, syntax, source=path)
     data, locator = load_located(text, path, syntax=syntax)
-    if file_kind(data, locator) == "model":
+    kind = file_kind(data, locator)
+    if kind == "model":
         return model_from_located(data, locator)
+    if kind == "settings":
+        from sbl_engine.settings import settings_from_located
+
+        settings_from_located(data, locator)
+        return None
     from sbl_engine.robot.worldfile import world_from_located
 
     world_from_located(data, locator)

@@ -44,7 +44,7 @@ import argparse
 import math
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -65,10 +65,10 @@ __all__ = [
     "MAX_FRAMES",
     "PRESET",
     "PROGRESS_EVERY",
-    "REACH_BY_PLAN",
     "demo",
     "record_replay",
     "register",
+    "wanted_features",
 ]
 
 PRESET = "A"
@@ -83,9 +83,6 @@ GOAL_AFTER = 60
 MAX_ACTIONS = 200
 """The most actions of a demo run. A seed that misses the goal runs them all, one to two minutes (80 s
 of processor time measured); the default seed reaches the goal in seconds."""
-
-REACH_BY_PLAN = True
-"""The goal counts only when a plan reaches it (``run_learning(reach_by_plan=True)``, ``sbl learn --until plan``)."""
 
 DEFAULT_SEED = 0
 """The start pose's seed. Any seed may be given; the settings are not tuned to this one.
@@ -176,7 +173,7 @@ def _learn(seed: int, max_actions: int, trace_path: Path) -> tuple[RunResult, li
             goal=GOAL,
             goal_after=GOAL_AFTER,
             on_event=on_event,
-            reach_by_plan=REACH_BY_PLAN,
+            on_world=lambda robot: printer.name_features(robot.perceptor.alias),
         )
     return result, actions
 
@@ -234,15 +231,33 @@ def _caption(result: RunResult, index: int, action: str, total: int) -> str:
     return f"action {index}: {action} ({goal})"
 
 
-def _summary(result: RunResult, files: object, seconds: float) -> None:
+def wanted_features(result: RunResult, goal: str) -> list[str]:
+    """What goal scene ``goal`` wants, one line a feature: its label and colour, size and centroid as the robot
+    perceived the scene (``OBJ1 (red): 21984 pixels at (168, 205)``); none before the scene was perceived."""
+    from sbl_engine.robot.perceptor import colour_alias
+
+    environment = result.environment
+    if environment is None:
+        return []
+    scene = dict(environment.goal_scenes).get(goal)
+    if scene is None:
+        return []
+    colours = {feature.name: colour_alias(feature.rgb) for feature in environment.features}
+    return [
+        f"{name} ({colours[name]}): {state.size:g} pixels at ({state.x:g}, {state.y:g})"
+        if name in colours
+        else f"{name}: {state.size:g} pixels at ({state.x:g}, {state.y:g})"
+        for name, state in sorted(scene.features.items())
+    ]
+
+
+def _summary(result: RunResult, files: Iterable[Path], seconds: float) -> None:
     if result.reached_by_plan:
         goal = f"reached by a plan of {result.plan_length} action(s), after {result.goal_at} actions"
     elif result.goal_reached:
         goal = f"reached after {result.goal_at} actions, but not by a plan"
     else:
         goal = f"not reached within {result.actions} actions"
-    if result.seen_by_chance:
-        goal += f" (seen without a plan {result.seen_by_chance} time(s) before)"
     status = 0 if result.reached_by_plan else 1
     lines = [
         "",
@@ -252,8 +267,11 @@ def _summary(result: RunResult, files: object, seconds: float) -> None:
         f"  surprises    {result.surprises} (by third of the run: {', '.join(map(str, result.surprises_by_third))})",
         f"  rules        {result.rules}",
         f"  goal         {GOAL}: {goal}",
-        f"  seconds      {seconds:.1f} in all, {result.seconds:.1f} learning and planning",
-        f"  files        {', '.join(str(path) for path in files)}",  # type: ignore[attr-defined]
+        *([f"    seen       without a plan {result.seen_by_chance} time(s) before"] if result.seen_by_chance else []),
+        *(f"    wants      {feature}" for feature in wanted_features(result, GOAL)),
+        f"  seconds      {seconds:.1f} in all, {result.seconds:.1f} the run, "
+        f"{result.environment_seconds:.1f} of it in the world",
+        *(f"  {'files' if index == 0 else '':<12} {path}" for index, path in enumerate(files)),
         f"  exit status  {status}" + ("" if status == 0 else " (the goal was not reached by a plan)"),
     ]
     print("\n".join(lines))

@@ -11,7 +11,9 @@
 Every set of ``--sets`` (Table 1's ``A``-``H``, all by default) is run for
 seeds ``0 .. N-1`` (:mod:`sbl_engine.experiments.sweep`: a random start pose
 and goal corner from the seed, the goal assigned on a schedule, runs that reach
-the goal without a plan rerun). The trials run in ``--workers`` processes (the
+the goal without a plan rerun), with the settings of ``--settings FILE`` (the
+defaults otherwise; a trial always ends at the goal's first sighting, the
+paper's trial). The trials run in ``--workers`` processes (the
 machine's cores by default; 1 runs them here, one after the other), or on the
 Dask cluster at ``--dask`` (needs the ``cluster`` extra). Table 2, ours beside
 the paper's, is printed as Markdown (``--json``: as JSON); ``--out DIR`` also
@@ -34,7 +36,7 @@ from typing import Any
 
 from sbl_rules import ModelError
 
-from .arguments import positive
+from .arguments import add_settings, positive, read_settings
 
 __all__ = ["experiments", "parse_sets", "register"]
 
@@ -64,6 +66,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--sets", type=parse_sets, default=None, metavar="A,...,H", help="the sets (default: all)")
     parser.add_argument("--seeds", type=positive, default=20, metavar="N", help="seeds a set (default: 20)")
     parser.add_argument("--world", default="box", metavar="W", help="world name or file (default: box)")
+    add_settings(parser)
     parser.add_argument("--max-actions", type=positive, default=400, metavar="K", help="budget a run (default: 400)")
     parser.add_argument("--workers", type=positive, default=None, metavar="K", help="processes (default: cores)")
     parser.add_argument("--dask", metavar="ADDRESS", help="run on the Dask scheduler at ADDRESS instead")
@@ -105,15 +108,16 @@ def _make_folder(path: str) -> None:
         raise ModelError(f"cannot make the folder {path}: {error.strerror or error}") from None
 
 
-def _journal(folder: str, resume: bool) -> Any:
+def _journal(folder: str, resume: bool, settings: Any) -> Any:
     from sbl_engine.experiments.journal import JOURNAL_NAME, Journal
 
-    journal = Journal(Path(folder) / JOURNAL_NAME, resume=resume)
+    changes = settings.changes() if settings is not None else {}
+    journal = Journal(Path(folder) / JOURNAL_NAME, resume=resume, settings=changes)
     if resume:
         print(f"resuming {journal.path}: {len(journal.finished())} trials finished before", file=sys.stderr)
         if journal.other_versions:
             print(
-                f"  {journal.other_versions} trials recorded by other code (sbl or worlds changed) run again",
+                f"  {journal.other_versions} trials recorded by other code or settings run again",
                 file=sys.stderr,
             )
     return journal
@@ -130,10 +134,17 @@ def experiments(args: argparse.Namespace) -> int:
         raise ModelError("--resume needs --out DIR: the journal of the sweep to resume is DIR/trials.jsonl")
     world = load_world(args.world).name
     sets = args.sets or tuple(PRESETS)
-    options: dict[str, Any] = {"sets": sets, "seeds": args.seeds, "world": args.world, "max_actions": args.max_actions}
+    settings = read_settings(args)
+    options: dict[str, Any] = {
+        "sets": sets,
+        "seeds": args.seeds,
+        "world": args.world,
+        "max_actions": args.max_actions,
+        "settings": settings,
+    }
     if args.out:
         _make_folder(args.out)
-        journal = _journal(args.out, args.resume)
+        journal = _journal(args.out, args.resume, settings)
         options.update(finished=journal.finished(), on_trial=journal.record)
     if args.dask:
         client, executor = _dask_executor(args.dask)

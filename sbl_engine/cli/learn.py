@@ -1,56 +1,36 @@
-"""``sbl learn``: one learning run of the simulated robot, as in the paper's section VII.
+"""``sbl learn``: one learning life, of the simulated robot or in a symbolic world.
 
 ::
 
     sbl learn --world box --preset A --seed 3 --goal-scene red-blue --goal-after 60 --max-actions 400
-    sbl learn --preset E --interactive --out box.yaml
-    sbl learn --seed 3 --max-actions 400 --out box.yaml --resume box.yaml
-    sbl learn --resume box.yaml --max-actions 800 --goal "(OBJ1, >, 20000)" --json
+    sbl learn --settings mine.yaml --out box.yaml
+    sbl learn --resume box.yaml --max-actions 800
 
 The robot starts at a random pose drawn from ``--seed`` and learns with one of
-Table 1's presets (``A``-``H``). A goal, a condition clause (``--goal``) or
-one of the world's goal scenes (``--goal-scene``), is assigned after
-``--goal-after`` actions; the run stops when it is reached or after
-``--max-actions``. With ``--until plan`` (the default) the goal is reached only
-by a plan: seen while exploring, or already in view when it is given, it stays
-the goal, the robot moves on, and the run goes on until a plan brings it back
-(``summary`` counts such sightings as ``seen_by_chance``); ``--until seen``
-stops at the first sighting, by plan or not, which is the paper's trial.
-While a goal stands, exploration draws every group of actions with alike
-learned effects equally often (``--explore-by effect``, the default;
-:mod:`sbl_engine.learner.effects`) or every action (``--explore-by action``,
-the paper's robot); a resumed run needs the same again. ``--reasons`` says how
-splitting and refinement choose their reason: the shortest clause consistent with
-every remembered instance (``evidence``, the default, ``docs/algorithm.md``), or the
-paper's first in priority order (``first``); a resumed run needs the same again.
-Live progress is printed one line an event (rules created, split and
-refined, surprises, plans, the goal), in the spirit of the paper's Fig. 4,
-then a summary; ``--json`` prints instead, as the last line, one JSON
-object of the run's figures. ``--interactive`` is set E: each recommended
-action is shown on standard error and a person presses Enter to confirm it or
-types another action's label. ``--out`` saves the learned model (with the
-learner's state and the robot's world) atomically, as YAML, JSON or ``.sbl``
-by its extension, every ``--checkpoint-every`` actions (25; 0: only at the end)
-and when SIGINT (Ctrl-C) or SIGTERM arrives: the action in progress is
-finished, the model saved, one line printed (``sbl learn: interrupted at
-action N, checkpoint saved to MODEL``) and the exit status is 130 or 143.
-``--resume`` goes on from such a model exactly where it stopped: the robot is
-restored, and ``--max-actions`` and ``--goal-after`` count the whole life's
-actions, so that the same command line with ``--resume`` ends as the run
-would have ended without stopping. ``--branching`` turns on probabilistic rules
-(section VIII, ``Agent(branching=Branching())``); a resumed run needs it again.
-``--combinations N`` lets the planner's forecast of an action take up to N ways its rules' disjunctions
-may come true (1, the robot's default: as they last came true). ``--support SHARE`` is the least share
-of the remembered instances, where an abstract rule's conditions held, that saw its transition, for the
-planner to hope for it (0, the default: every abstract rule, as the paper's planner; measured at 0.5 and
-not the default, ``docs/algorithm.md``). ``--budget N`` bounds each plan search at N
-expanded nodes (600, the default). ``--size-steps learned`` counts a size's distance from the goal scene's,
-in the planner's estimate, in the steps the remembered instances saw one action make at about that size
-(``fixed``, the default: steps of 25 %).
-``--learn-priority`` (``action``, the default, or ``operator``) lets the learner adapt creation's operator
-order from the surprises of each operator's rules (:mod:`sbl_engine.learner.priority`);
-the summary then names the order each action ended with (``creation_priority``
-in ``--json``). Bad arguments exit 2 with a message.
+Table 1's presets (``A``-``H``) and the settings of ``--settings`` (any subset
+of ``sbl settings``; the defaults otherwise). A goal, a condition clause
+(``--goal``) or one of the world's goal scenes (``--goal-scene``), is assigned
+after ``--goal-after`` actions; the run stops when it is reached or after
+``--max-actions``. By default (``acting.until: plan``) the goal is reached only by
+a plan: seen by chance, it stays the goal and the robot moves on
+(``seen_by_chance`` counts such sightings).
+
+Live progress is printed one line an event, in the spirit of the paper's
+Fig. 4, then a summary; ``--json`` prints instead one JSON object of the
+run's figures, ``seconds`` and the part of them spent in the world,
+``environment_seconds``. ``--trace FILE`` writes every event as a JSON line.
+``--interactive`` is set E: each recommended action is shown on standard
+error and a person presses Enter to confirm it or types another label.
+
+``--out`` saves the learned model, with the learner's state, its settings and
+the robot's world, atomically (YAML, JSON or ``.sbl`` by its extension), every
+``--checkpoint-every`` actions (25; 0: only at the end) and when SIGINT or
+SIGTERM arrives (exit status 130 or 143). ``--resume`` goes on from such a
+model exactly where it stopped, with its world, preset, seed, settings and goal:
+nothing need be given again but ``--max-actions``, which counts the whole life
+(a new ``--goal`` or ``--goal-scene`` may be given). A ``--world``, ``--preset``, ``--seed`` or ``--settings`` that
+differs from the model's is refused (exit 2), naming the difference. Bad
+arguments exit 2 with a message.
 """
 
 from __future__ import annotations
@@ -66,22 +46,9 @@ from sbl_rules import SblError
 
 if TYPE_CHECKING:
     from sbl_engine.learner import Event
+    from sbl_rules import WorldModel
 
-from .arguments import (
-    UNTIL,
-    add_approach,
-    add_beyond,
-    add_detour,
-    add_explore_by,
-    add_planner,
-    add_reasons,
-    add_step_check,
-    beyond,
-    count,
-    creation_priority,
-    print_creation_priority,
-    robot_planner,
-)
+from .arguments import add_settings, count, creation_priority, print_creation_priority, read_settings
 
 __all__ = ["learn", "register"]
 
@@ -94,61 +61,43 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser = subparsers.add_parser(
         "learn",
         help="let the simulated robot learn (and seek a goal)",
-        description="One learning run of the simulated robot with one of Table 1's presets.",
+        description="One learning life of the simulated robot (or in a symbolic world), with one of Table 1's "
+        "presets and the settings of a settings file.",
     )
-    parser.add_argument(
-        "--world",
-        default="box",
-        metavar="W",
-        help="world name or file: box, box-quiet, grid, grid-observed, ... (default: box)",
+    world = parser.add_argument_group("what to learn in")
+    world.add_argument(
+        "--world", metavar="W", help="world name or file: box, box-quiet, grid, grid-observed, ... (default: box)"
     )
-    parser.add_argument(
-        "--preset",
-        default="A",
-        type=str.upper,
-        choices=tuple(PRESETS),
-        metavar="P",
-        help="Table 1's set A-H (default: A)",
+    world.add_argument(
+        "--preset", type=str.upper, choices=tuple(PRESETS), metavar="P", help="Table 1's set A-H (default: A)"
     )
-    parser.add_argument(
-        "--seed", type=count, default=0, metavar="N", help="seed of the pose, noise and agent (default: 0)"
-    )
-    parser.add_argument(
+    world.add_argument("--seed", type=count, metavar="N", help="seed of the pose, noise and agent (default: 0)")
+    add_settings(world)
+    world.add_argument(
         "--max-actions",
         type=count,
         default=400,
         metavar="K",
         help="most actions of the life, resumed ones included (default: 400)",
     )
-    goal = parser.add_mutually_exclusive_group()
-    goal.add_argument("--goal", metavar="CLAUSE", help="a goal condition clause, e.g. '(OBJ1, >, 20000)'")
-    goal.add_argument("--goal-scene", metavar="NAME", help="one of the world's goal scenes, e.g. red-blue")
-    parser.add_argument("--goal-after", type=count, default=0, metavar="K", help="assign the goal after K actions")
-    parser.add_argument("--out", metavar="MODEL", help="save the learned model (.yaml, .json or .sbl)")
-    parser.add_argument(
+    goal = parser.add_argument_group("the goal")
+    exclusive = goal.add_mutually_exclusive_group()
+    exclusive.add_argument("--goal", metavar="CLAUSE", help="a goal condition clause, e.g. '(OBJ1, >, 20000)'")
+    exclusive.add_argument("--goal-scene", metavar="NAME", help="one of the world's goal scenes, e.g. red-blue")
+    goal.add_argument("--goal-after", type=count, metavar="K", help="assign the goal after K actions (default: 0)")
+    files = parser.add_argument_group("files")
+    files.add_argument("--out", metavar="MODEL", help="save the learned model (.yaml, .json or .sbl)")
+    files.add_argument(
         "--checkpoint-every",
         type=count,
         metavar="N",
         help=f"save --out every N actions (default: {DEFAULT_EVERY}; 0: only at the end and on a signal)",
     )
-    parser.add_argument("--resume", metavar="MODEL", help="go on from a saved model, exactly where it stopped")
-    parser.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")
-    add_planner(parser)
-    parser.add_argument(
-        "--until",
-        choices=UNTIL,
-        default="plan",
-        help="the goal is reached only by a plan (default; seen by chance it stays the goal) "
-        "or when it is first seen, by plan or not (the paper's trial)",
-    )
-    add_explore_by(parser, " (give it again with --resume)")
-    add_reasons(parser, " (give it again with --resume)")
-    add_detour(parser, " (give it again with --resume)")
-    add_approach(parser, " (give it again with --resume)")
-    add_step_check(parser, " (give it again with --resume)")
-    parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
-    parser.add_argument("--trace", metavar="FILE", help="write every event as a JSON line, as sbl demo's trace.jsonl")
-    add_beyond(parser, " (give it again with --resume)")
+    files.add_argument("--resume", metavar="MODEL", help="go on from a saved model, exactly where it stopped")
+    files.add_argument("--trace", metavar="FILE", help="write every event as a JSON line, as sbl demo's trace.jsonl")
+    output = parser.add_argument_group("output")
+    output.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
+    output.add_argument("--interactive", action="store_true", help="confirm or override each action (set E)")
     parser.set_defaults(handler=learn)
 
 
@@ -187,14 +136,17 @@ def _learn_symbolic(args: argparse.Namespace, trace: Callable[[Event], None] | N
     from sbl_engine.experiments.symbolic import run_symbolic
     from sbl_rules.io.formats import save_model
 
-    if args.resume is not None or args.goal_scene is not None or args.goal_after or args.interactive:
+    given = (args.resume, args.goal_scene, args.preset, args.checkpoint_every)
+    if any(value is not None for value in given) or args.goal_after is not None or args.interactive:
         raise SblError(
-            f"sbl learn: --world {args.world} takes --seed, --max-actions, --goal, --out, --trace and --json only"
+            f"sbl learn: --world {args.world} takes --seed, --settings, --max-actions, --goal, --out, --trace "
+            "and --json only"
         )
     from sbl_engine.reporting import ProgressPrinter
 
     printer = None if args.json else ProgressPrinter(sys.stdout)
-    run = run_symbolic(args.world, args.seed, args.max_actions, args.goal, _both(trace, printer))
+    seed = 0 if args.seed is None else args.seed
+    run = run_symbolic(args.world, seed, args.max_actions, args.goal, _both(trace, printer), read_settings(args))
     if args.out is not None:
         save_model(run.agent.to_model(), args.out)
     summary = run.summary()
@@ -227,58 +179,85 @@ def _learn(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> i
     from sbl_engine.experiments.symbolic import GRID_WORLDS
     from sbl_rules.io.formats import load_model
 
-    if args.world in GRID_WORLDS:
+    if args.resume is None and args.world in GRID_WORLDS:
         return _learn_symbolic(args, trace)
-    _check_world(args.world, GRID_WORLDS)
-
     if args.checkpoint_every is not None and args.out is None:
         raise SblError("sbl learn: --checkpoint-every needs --out")
+    settings = read_settings(args)
+    resume = load_model(args.resume) if args.resume is not None else None
+    world, preset, seed = _resumed(args, resume) if resume is not None else (args.world, args.preset, args.seed)
+    world, preset, seed = world or "box", preset or "A", 0 if seed is None else seed
+    _check_world(world, GRID_WORLDS)
     every = DEFAULT_EVERY if args.checkpoint_every is None else args.checkpoint_every
     checkpointer = Checkpointer(args.out, every)
-    resume = load_model(args.resume) if args.resume is not None else None
     goal = args.goal if args.goal is not None else args.goal_scene
-    if goal is None and args.goal_after:
+    if goal is None and args.goal_after is not None and resume is None:
         raise SblError("sbl learn: --goal-after needs --goal or --goal-scene")
     operator = _console() if args.interactive else None
-    switches = beyond(args, "sbl learn")
     from sbl_engine.reporting import ProgressPrinter
 
-    on_event = _both(trace, None if args.json else ProgressPrinter(sys.stdout))
+    printer = None if args.json else ProgressPrinter(sys.stdout)
+    on_event = _both(trace, printer)
     with checkpointer.catching_signals():
         result = run_learning(
-            world=args.world,
-            preset=args.preset,
-            seed=args.seed,
+            world=world,
+            preset=preset,
+            seed=seed,
             max_actions=args.max_actions,
             goal=goal,
             goal_after=args.goal_after,
             resume=resume,
             operator=operator,
             on_event=on_event,
+            settings=settings,
             continue_run=resume is not None,
             checkpoint=checkpointer,
-            planner=robot_planner(args),
-            reach_by_plan=args.until == "plan",
-            explore_by=args.explore_by,
-            reasons=args.reasons,
-            detour_ends_in_view=args.detour_ends_in_view,
-            approach=args.approach,
-            step_check=args.step_check,
-            **switches,
+            on_world=None if printer is None else lambda robot: printer.name_features(robot.perceptor.alias),
         )
         checkpointer.save(result.model(), result.actions)
     summary = result.summary()
-    if args.learn_priority is not None:
+    if result.agent.settings.beyond.priority_learning is not None:
         summary["creation_priority"] = creation_priority(result.agent)
     if args.json:
         print(json.dumps(summary, sort_keys=True))
     else:
-        _print_summary(summary, args.out)
+        _print_summary(summary, args.out, result.goal)
     if checkpointer.signal is None:
         return 0
     saved = f"checkpoint saved to {args.out}" if args.out is not None else "nothing saved (no --out)"
     print(f"sbl learn: interrupted at action {result.actions}, {saved}", file=sys.stderr)
     return EXIT_STATUS[checkpointer.signal]
+
+
+def _resumed(args: argparse.Namespace, model: WorldModel) -> tuple[str | None, str | None, int | None]:
+    """The world, preset and seed of the run that saved ``model``; a different one given is refused.
+
+    Raises:
+        SblError: ``--world``, ``--preset``, ``--seed`` or ``--settings`` differs from the model's, or the
+            model carries no learner state.
+    """
+    from sbl_engine.learner.agent import resumed_settings
+
+    state = model.learner
+    if state is None:
+        raise SblError(f"sbl learn: {args.resume} carries no learner state to resume (it was not saved by sbl learn)")
+    provenance = model.provenance
+    saved_world = provenance.world if provenance is not None else None
+    saved_preset = state.environment.preset if state.environment is not None else None
+    for option, given, saved in (
+        ("--world", args.world, saved_world),
+        ("--preset", args.preset, saved_preset),
+        ("--seed", args.seed, state.seed),
+    ):
+        if given is not None and saved is not None and given != saved:
+            raise SblError(f"sbl learn: {option} {given} conflicts with {args.resume}, learned with {saved}")
+    settings = read_settings(args)
+    if settings is not None:
+        try:
+            resumed_settings(state, settings)
+        except SblError as error:
+            raise SblError(f"sbl learn: --settings {args.settings} conflicts with {args.resume}: {error}") from None
+    return args.world or saved_world, args.preset or saved_preset, state.seed
 
 
 def _console() -> Callable[..., str]:
@@ -295,18 +274,22 @@ def _console() -> Callable[..., str]:
     return console_operator(read, write)
 
 
-def _print_summary(summary: dict[str, object], out: str | None) -> None:
+def _print_summary(summary: dict[str, object], out: str | None, goal: str | None) -> None:
+    thirds = ", ".join(str(n) for n in summary["surprises_by_third"])  # type: ignore[attr-defined]
     print(
         f"set {summary['preset']}, seed {summary['seed']}: {summary['actions']} actions, "
-        f"{summary['predictions']} predictions, {summary['surprises']} surprises "
-        f"(by third: {', '.join(str(n) for n in summary['surprises_by_third'])}), "  # type: ignore[attr-defined]
-        f"{summary['rules']} rules, {summary['seconds']} s"
+        f"{summary['predictions']} predictions, {summary['surprises']} surprises (by third: {thirds}), "
+        f"{summary['rules']} rules"
     )
+    print(f"{summary['seconds']} s, {summary['environment_seconds']} s of them in the world")
     print_creation_priority(summary)
+    named = f"goal {goal}" if goal is not None else "goal"
     if summary["goal_reached"]:
         how = f"by a plan of {summary['plan_length']} steps" if summary["reached_by_plan"] else "without a plan"
-        print(f"goal reached after {summary['goal_at']} actions, {how}")
+        print(f"{named} reached after {summary['goal_at']} actions, {how}")
+    elif goal is not None:
+        print(f"{named} not reached")
     if summary["seen_by_chance"]:
-        print(f"goal seen without a plan {summary['seen_by_chance']} time(s) before, and pursued on")
+        print(f"{named} seen without a plan {summary['seen_by_chance']} time(s) before, and pursued on")
     if out is not None:
         print(f"model saved to {out}")

@@ -34,6 +34,7 @@ COMMANDS: tuple[str, ...] = (
     "learn",
     "plan",
     "prove",
+    "settings",
     "world",
 )
 """Sub-command modules of :mod:`sbl_engine.cli`, in the order ``--help`` lists them."""

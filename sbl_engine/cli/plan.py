@@ -6,23 +6,15 @@
     sbl plan --model box.yaml --goal-scene green --json --out box2.yaml
 
 The model (``sbl learn --out`` or ``sbl demo``) is loaded and the robot is put
-at a random pose drawn from ``--seed`` — by default one more than the seed the
+at a random pose drawn from ``--seed``: by default one more than the seed the
 model was learned from (its provenance), so the robot starts somewhere it did
 not learn from. The agent goes on from the model's rules, and from its learner
-state when it carries one (counters, random stream); the robot has been moved,
-so the agent first looks again. It is given the goal scene at once, plans,
-follows the plan and, when a prediction fails, learns from the surprise and
-plans again, until a plan reaches the goal or after ``--max-actions``: seen
-without a plan, the goal stays (``--until plan``, the default); ``--until seen``
-stops at the first sighting, however it came about. ``--explore-by``,
-``--reasons``, ``--detour-ends-in-view``, ``--approach`` and ``--step-check`` are ``sbl learn``'s, and so are
-the planner's options, ``--magnitudes``, ``--combinations``, ``--support``,
-``--budget`` and ``--size-steps`` (each defaulting to the robot's planner, as there), and section
-VIII's switches, ``--branching``, ``--learn-priority``, ``--success-rates`` and
-``--forget`` (with ``--forget-threshold``, ``--forget-min-trials``): as for a
-resumed ``sbl learn``, a model learned with one needs it again here, or it is
-planned and learned on without it (its probabilistic rules and records kept as
-they are, no longer updated).
+state when it carries one (counters, random stream, settings); the robot has
+been moved, so the agent first looks again. It is given the goal scene at once,
+plans, follows the plan and, when a prediction fails, learns from the surprise
+and plans again, until a plan reaches the goal or after ``--max-actions``. It
+plans and learns with the settings the model saved, or with ``--settings FILE``
+(any subset of ``sbl settings``, the rest the defaults).
 
 Live lines as ``sbl demo`` prints them, then a summary; ``--json`` prints
 instead, as the last line of standard output, one JSON object with the keys
@@ -43,21 +35,7 @@ from pathlib import Path
 
 from sbl_rules import SblError
 
-from .arguments import (
-    UNTIL,
-    add_approach,
-    add_beyond,
-    add_detour,
-    add_explore_by,
-    add_planner,
-    add_reasons,
-    add_step_check,
-    beyond,
-    count,
-    creation_priority,
-    print_creation_priority,
-    robot_planner,
-)
+from .arguments import add_settings, count, creation_priority, print_creation_priority, read_settings
 
 __all__ = ["MAX_ACTIONS", "plan", "register"]
 
@@ -76,13 +54,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "learning on from surprises. Exit 0 when the goal was reached by a plan, 1 otherwise "
         "or when the model file is bad, 2 on bad arguments.",
     )
-    parser.add_argument("--model", required=True, metavar="MODEL", help="the model (.yaml, .json or .sbl)")
-    parser.add_argument("--world", metavar="W", help="world name or file (default: the model's world, else box)")
-    parser.add_argument("--goal-scene", required=True, metavar="NAME", help="one of the world's goal scenes")
-    parser.add_argument(
+    where = parser.add_argument_group("the model and where it plans")
+    where.add_argument("--model", required=True, metavar="MODEL", help="the model (.yaml, .json or .sbl)")
+    where.add_argument("--world", metavar="W", help="world name or file (default: the model's world, else box)")
+    where.add_argument(
         "--seed", type=count, metavar="N", help="seed of the start pose (default: the model's seed plus one, else 0)"
     )
-    parser.add_argument(
+    where.add_argument(
         "--preset",
         default="A",
         type=str.upper,
@@ -90,25 +68,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         metavar="P",
         help="Table 1's set A-H the robot is given (default: A)",
     )
-    parser.add_argument(
+    add_settings(where)
+    goal = parser.add_argument_group("the goal")
+    goal.add_argument("--goal-scene", required=True, metavar="NAME", help="one of the world's goal scenes")
+    goal.add_argument(
         "--max-actions", type=count, default=MAX_ACTIONS, metavar="K", help=f"most actions (default: {MAX_ACTIONS})"
     )
-    parser.add_argument(
-        "--until",
-        choices=UNTIL,
-        default="plan",
-        help="the goal is reached only by a plan (default; seen by chance it stays the goal) "
-        "or when it is first seen, by plan or not",
-    )
-    add_planner(parser)
-    add_explore_by(parser)
-    add_reasons(parser)
-    add_detour(parser)
-    add_approach(parser)
-    add_step_check(parser)
-    add_beyond(parser, " (as the model was learned with)")
-    parser.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
-    parser.add_argument("--out", metavar="MODEL", help="save the model learned on (.yaml, .json or .sbl)")
+    output = parser.add_argument_group("output")
+    output.add_argument("--json", action="store_true", help="print the run's figures as one JSON line")
+    output.add_argument("--out", metavar="MODEL", help="save the model learned on (.yaml, .json or .sbl)")
     parser.set_defaults(handler=plan)
 
 
@@ -120,7 +88,7 @@ def plan(args: argparse.Namespace) -> int:
 
     if args.out is not None:
         format_of(args.out)
-    switches = beyond(args, "sbl plan")
+    settings = read_settings(args)
     try:
         model = load_model(args.model)
     except SblError as error:
@@ -143,19 +111,12 @@ def plan(args: argparse.Namespace) -> int:
         goal=args.goal_scene,
         resume=model,
         on_event=None if args.json else ProgressPrinter(sys.stdout),
-        reach_by_plan=args.until == "plan",
-        explore_by=args.explore_by,
-        reasons=args.reasons,
-        detour_ends_in_view=args.detour_ends_in_view,
-        approach=args.approach,
-        step_check=args.step_check,
-        planner=robot_planner(args),
-        **switches,
+        settings=settings,
     )
     if args.out is not None:
         save_model(result.agent.to_model(), Path(args.out))
     summary = result.summary()
-    if args.learn_priority is not None:
+    if result.agent.settings.beyond.priority_learning is not None:
         summary["creation_priority"] = creation_priority(result.agent)
     if args.json:
         print(json.dumps(summary, sort_keys=True))

@@ -8,8 +8,8 @@ trials it finished. :class:`Journal` keeps one JSON line a finished trial in
 its result. Each :meth:`~Journal.record` rewrites the file atomically, so a kill
 at any moment leaves the journal before or after that trial, never a torn line.
 :meth:`~Journal.finished` gives back the results of the trials recorded by this
-very code, which :func:`~.sweep.sweep` does not run again; trials recorded by
-other code (another learner, another world file) are left out, and a line that
+very code with the same settings, which :func:`~.sweep.sweep` does not run again; trials
+recorded by other code (another learner, another world file) or other settings are left out, and a line that
 is not a record of this form makes loading fail with its line number.
 """
 
@@ -92,14 +92,19 @@ class Journal:
         path: the journal file.
         resume: read the trials ``path`` holds already; otherwise the journal starts empty and
             the first :meth:`record` replaces whatever the file held.
+        settings: the settings the sweep runs with, as :meth:`~sbl_engine.settings.Settings.changes` gives
+            them; a trial recorded with other settings is not finished for this sweep.
 
     Raises:
         ModelError: ``resume`` and the file cannot be read, or a line is not a journal record
             (the message names the file and line).
     """
 
-    def __init__(self, path: str | os.PathLike[str], resume: bool = False) -> None:
+    def __init__(
+        self, path: str | os.PathLike[str], resume: bool = False, settings: Mapping[str, Any] | None = None
+    ) -> None:
         self.path = Path(path)
+        self.settings = dict(settings or {})
         self._lines: list[str] = []
         self._finished: dict[Trial, dict[str, Any]] = {}
         self.other_versions = 0
@@ -119,16 +124,17 @@ class Journal:
                 trial = _trial_of(record)
                 result = dict(record["result"])
                 version = str(record["version"])
+                settings = dict(record.get("settings", {}))
             except (ValueError, KeyError, TypeError) as error:
                 raise ModelError(f"{self.path}:{number}:1: not a trial of a sweep's journal ({error})") from None
             self._lines.append(line)
-            if version == code_version():
+            if version == code_version() and settings == self.settings:
                 self._finished[trial] = result
             else:
                 self.other_versions += 1
 
     def finished(self) -> dict[Trial, dict[str, Any]]:
-        """The results of the trials this very code (:func:`code_version`) recorded, by trial."""
+        """The results of the trials this very code (:func:`code_version`) recorded with these settings, by trial."""
         return dict(self._finished)
 
     def record(self, trial: Trial, result: Mapping[str, Any]) -> None:
@@ -138,6 +144,8 @@ class Journal:
             "version": code_version(),
             "result": dict(result),
         }
+        if self.settings:
+            record["settings"] = self.settings
         self._lines.append(json.dumps(record, sort_keys=True))
         self._finished[trial] = dict(result)
         atomic_write(self.path, "\n".join(self._lines) + "\n")

@@ -23,7 +23,7 @@ The same scenario with ``unchanged=True`` is its control: the same run with
 the events left out, identical up to the change (same seed, same draws), so the
 surprises after the change can be compared with the surprises that the very
 same run would have had without it. Nothing is rerun: as with ``sbl learn``, a
-goal counts only when a plan reaches it (``Agent(reach_by_plan=True)``); seen by
+goal counts only when a plan reaches it (the default ``acting.until: plan``); seen by
 chance, it stays the goal and the sighting is counted (``seen_by_chance``).
 
 >>> SCENARIOS["repaint"].change()
@@ -40,12 +40,13 @@ from typing import Any
 from sbl_engine.learner import Agent, Event, GoalReached, GoalSeen, Surprise
 from sbl_engine.planning.goals import GoalScene
 from sbl_engine.robot.goals import sees_goal
+from sbl_engine.settings import Settings
 from sbl_rules import ModelError, Observation, Rule
 
 from .changes import AFTER_LEARNING, Carry, LightingChange, Repaint, WorldEvent, apply_event, robot_of
 from .presets import Preset
 from .presets import preset as find_preset
-from .run import ROBOT_PLANNER, environment_for, robot_significance, scripted_operator
+from .run import environment_for, robot_significance, scripted_operator
 
 __all__ = [
     "LEARNING_ACTIONS",
@@ -224,8 +225,8 @@ class _Life:
             self.pursued["seen_by_chance"] += 1
 
 
-def _agent(robot: Robot, chosen: Preset, seed: int, settings: Mapping[str, Any]) -> Agent:
-    """The agent :func:`~.run.run_learning` would make for ``chosen`` on ``robot``, reaching goals by plan only."""
+def _agent(robot: Robot, chosen: Preset, seed: int, settings: Settings | None) -> Agent:
+    """The agent :func:`~.run.run_learning` would make for ``chosen`` on ``robot`` with ``settings``."""
 
     def matcher(observation: Observation, scene: Observation) -> bool:
         return sees_goal(observation, scene, robot.world.goal_tolerance)
@@ -236,13 +237,10 @@ def _agent(robot: Robot, chosen: Preset, seed: int, settings: Mapping[str, Any])
         priority=chosen.priority,
         world=robot.world.name,
         exploration="random" if chosen.selection == "random" else "biased",
-        explore_by="effect",
-        approach="in-view",
-        step_check="rules",
         operator=scripted_operator(seed) if chosen.selection == "human" else None,
         significance=robot_significance(robot),
         matcher=matcher,
-        **{"planner": ROBOT_PLANNER, "reach_by_plan": True, **settings},
+        settings=settings,
     )
 
 
@@ -258,7 +256,7 @@ def run_scenario(
     seed: int,
     *,
     unchanged: bool = False,
-    agent: Mapping[str, Any] | None = None,
+    settings: Settings | None = None,
     on_event: Callable[[Event], None] | None = None,
 ) -> dict[str, Any]:
     """Run scenario ``which`` (a name or a :class:`Scenario`) on ``seed``; plain JSON data.
@@ -267,8 +265,8 @@ def run_scenario(
         which: the scenario.
         seed: seeds the start pose, every noise stream and the agent.
         unchanged: leave the events out (the control run), keeping the schedule.
-        agent: more keyword arguments for the :class:`~sbl_engine.learner.Agent` (the success-rate
-            and forgetting switches, e.g. :func:`~.run.reliability_settings`); none by default.
+        settings: the learner's and the planner's settings (the defaults when ``None``; section VIII's
+            success rates and forgetting among them).
         on_event: called with every event of the agent, as it happens.
 
     Returns:
@@ -288,7 +286,7 @@ def run_scenario(
     """
     spec = which if isinstance(which, Scenario) else scenario(which)
     robot = environment_for(spec.world, _preset(spec), seed)
-    life = _Life(robot, _agent(robot, _preset(spec), seed, agent or {}))
+    life = _Life(robot, _agent(robot, _preset(spec), seed, settings))
     life.agent.subscribe(lambda event: life.on_reached(event) if isinstance(event, GoalReached) else None)
     life.agent.subscribe(lambda event: life.on_seen(event) if isinstance(event, GoalSeen) else None)
     if on_event is not None:

@@ -28,17 +28,17 @@ from typing import Any
 
 import numpy as np
 
+from sbl_engine.environment import TimedEnvironment
 from sbl_engine.learner import Agent, Event, GoalReached, GoalSeen, Operator, PlanFound, Surprise
 from sbl_engine.learner.acting import ActionContext
-from sbl_engine.learner.branching import Branching
-from sbl_engine.learner.forgetting import RELIABILITY_COST, Forgetting
+from sbl_engine.learner.agent import resumed_settings
 from sbl_engine.learner.surprise import Significance
 from sbl_engine.planning.goals import GoalScene
-from sbl_engine.planning.planner import PlannerSettings
 from sbl_engine.robot import RobotEnvironment
 from sbl_engine.robot.adapter import RANGE_SENSOR, generator_state, numpy_state
 from sbl_engine.robot.goals import sees_goal
 from sbl_engine.robot.worldfile import WorldFile
+from sbl_engine.settings import Settings
 from sbl_rules import Clause, ModelError, Observation, WorldModel
 from sbl_rules.learning import EnvironmentState, OperatorState
 from sbl_rules.notation.parser import parse_condition
@@ -48,13 +48,11 @@ from .presets import preset as find_preset
 
 __all__ = [
     "RANGE_NOISE_NOTICED",
-    "ROBOT_PLANNER",
     "CheckpointHook",
     "RunResult",
     "ScriptedOperator",
     "VisionOnly",
     "environment_for",
-    "reliability_settings",
     "robot_significance",
     "run_learning",
     "scripted_operator",
@@ -130,12 +128,6 @@ def _without_range(observation: Observation) -> Observation:
 
 
 Robot = RobotEnvironment | VisionOnly
-
-ROBOT_PLANNER = PlannerSettings(magnitudes="feature", combinations=1)
-"""The planner of robot runs: the engine's bounds, each feature's magnitudes from the remembered instance
-in which it looked most like it does (``docs/algorithm.md``, *Magnitudes from the nearest remembered
-instance* and *Each feature's own nearest instance*), and each action forecast as its rules last came
-true (*Disjunctions*)."""
 
 
 def environment_for(world: str, chosen: Preset, seed: int) -> Robot:
@@ -215,16 +207,19 @@ class RunResult:
         predictions: rule validations.
         surprises: failed validations.
         rules: rules learned, abstract ones included.
-        goal_reached: whether the goal was reached (with ``reach_by_plan``, only by a plan).
+        goal_reached: whether the goal was reached (with ``acting.until`` ``"plan"``, only by a plan).
         reached_by_plan: whether the action that reached it came from a plan.
         plan_length: the length of the plan that reached the goal, or ``None``.
         goal_at: how many actions had been performed when the goal was reached, or ``None``.
         seconds: wall-clock time of the run.
+        goal: the run's goal as it was given (a goal scene's name or a condition clause), or ``None``.
+        environment_seconds: the part of ``seconds`` spent in the world's ``observe`` and ``perform`` (physics,
+            rendering, sensing, perception); the rest is the learner's and the planner's.
         surprises_by_third: surprises in each third of the actions performed.
         agent: the agent, with its model (``agent.to_model()``).
         environment: the robot's world as the run left it (see :meth:`model`).
         interrupted: whether the ``checkpoint`` hook stopped the run.
-        seen_by_chance: with ``reach_by_plan``, how often the goal came into view after an action no
+        seen_by_chance: with ``acting.until`` ``"plan"``, how often the goal came into view after an action no
             plan chose, before it was reached (counted in this run only: a resumed run counts its own).
     """
 
@@ -245,6 +240,8 @@ class RunResult:
     environment: EnvironmentState | None = field(default=None, repr=False, compare=False)
     interrupted: bool = False
     seen_by_chance: int = 0
+    environment_seconds: float = 0.0
+    goal: str | None = None
 
     def model(self) -> WorldModel:
         """The model to save: ``agent.to_model()`` with the robot's world in its learner state.
@@ -259,6 +256,7 @@ class RunResult:
             "preset": self.preset,
             "seed": self.seed,
             "world": self.world,
+            "goal": self.goal,
             "actions": self.actions,
             "predictions": self.predictions,
             "surprises": self.surprises,
@@ -268,6 +266,7 @@ class RunResult:
             "plan_length": self.plan_length,
             "goal_at": self.goal_at,
             "seconds": round(self.seconds, 3),
+            "environment_seconds": round(self.environment_seconds, 3),
             "surprises_by_third": list(self.surprises_by_third),
             "seen_by_chance": self.seen_by_chance,
         }
@@ -293,26 +292,16 @@ def run_learning(
     seed: int = 0,
     max_actions: int = 400,
     goal: str | Clause | None = None,
-    goal_after: int = 0,
+    goal_after: int | None = None,
     resume: WorldModel | None = None,
     operator: Operator | None = None,
     on_event: EventSink | None = None,
     *,
+    settings: Settings | None = None,
     continue_run: bool = False,
     checkpoint: CheckpointHook | None = None,
     on_step: StepHook | None = None,
-    planner: PlannerSettings | None = None,
-    branching: Branching | None = None,
-    priority_learning: str | None = None,
-    feature_abstraction: bool = False,
-    success_rates: bool = False,
-    forgetting: Forgetting | None = None,
-    reach_by_plan: bool = False,
-    explore_by: str = "effect",
-    reasons: str = "evidence",
-    detour_ends_in_view: bool = False,
-    approach: str = "in-view",
-    step_check: str = "rules",
+    on_world: Callable[[Robot], None] | None = None,
 ) -> RunResult:
     """Learn on the robot of ``world`` with ``preset`` for up to ``max_actions`` actions.
 
@@ -323,7 +312,7 @@ def run_learning(
         max_actions: the most actions performed.
         goal: a condition clause (text or :class:`Clause`) or the name of one of the world's goal scenes
             (perceived when the goal is assigned, with the labels the robot has given by then).
-        goal_after: the goal is assigned after this many actions.
+        goal_after: the goal is assigned after this many actions (``None``: 0).
         resume: a model to go on from: its rules, and its learner state when it carries one
             (``WorldModel.learner``; the agent then resumes its counters, random stream and goal).
             Unless the run is continued, the robot is put at the seed's pose all the same, and the
@@ -333,130 +322,80 @@ def run_learning(
         operator: who confirms or overrides each action; set E's scripted stand-in when the
             preset's selection is ``human`` and none is given.
         on_event: called with every event, as it happens.
+        settings: the learner's and the planner's settings (:class:`~sbl_engine.settings.Settings`).
+            ``None``: the defaults, or, from a model that saved its settings, those.
         continue_run: go on with the run that saved ``resume`` (``sbl learn --resume``): the robot's
             world is restored when the learner state carries it (``environment``, as
             :meth:`RunResult.model` saves it), and ``max_actions`` and ``goal_after`` count the
             life's actions, the resumed ones included. The goal is then assigned when the life
             reaches ``goal_after`` actions (at once when it is past them), unless the saved run
             had assigned that very goal already; if the agent no longer pursues it, it was
-            reached and the run is over: nothing more is done. So a run resumed from any of its
-            checkpoints with the same arguments ends exactly as it would have without stopping.
+            reached and the run is over: nothing more is done. Without a ``goal``, the saved run's
+            goal and ``goal_after`` are taken, unless that goal was reached (the life then goes on
+            learning without one); the settings are the saved ones (``settings``, when
+            given, must equal them). So a run resumed from any of its checkpoints with no more than
+            ``max_actions`` ends exactly as it would have without stopping.
         on_step: called after every action with the agent and the events of that action, to measure
             what the events alone do not show (the observation, the rules in memory).
         checkpoint: offered the model after every action (:data:`CheckpointHook`); returning
             ``True`` stops the run there (``RunResult.interrupted``).
-        planner: the planner's settings (:data:`ROBOT_PLANNER` when ``None``); not saved, so a
-            resumed run must be given the same.
-        branching: probabilistic branching (``Agent(branching=...)``, section VIII); ``None``
-            (default) is the paper's learner. A continued run needs the same setting.
-        priority_learning: the agent learns creation's operator order, starting from the preset's:
-            ``"operator"`` or ``"action"`` (``Agent(priority_learning=...)``,
-            :mod:`sbl_engine.learner.priority`); ``None``: the preset's order as given.
-        feature_abstraction: the agent instantiates its feature schemas for features an action's
-            rules do not name yet (``Agent(feature_abstraction=True)``, :mod:`sbl_engine.learner.transfer`).
-        success_rates: count rules' trials and successes and plan preferring reliable rules
-            (the planner's ``reliability_cost`` is :data:`~sbl_engine.learner.forgetting.RELIABILITY_COST`).
-        forgetting: forget unreliable rules (:class:`~sbl_engine.learner.Forgetting`).
-            Neither is saved with the model: a continued run must be given the same switches.
-        reach_by_plan: the goal is reached only by a plan (``Agent(reach_by_plan=True)``): seen by
-            chance, it stays the goal, and the run goes on until a plan reaches it or the actions
-            are spent (``sbl learn``'s default, ``--until plan``). Off, the run ends when the goal is
-            first seen, by plan or not: the paper's trial, which ``sbl experiments`` discards and
-            reruns when no plan reached it. A continued run must be given the same.
-        explore_by: what exploration draws equally often while a goal stands (``Agent(explore_by=...)``,
-            :mod:`sbl_engine.learner.effects`): ``"effect"`` (default, the robot's), every group of actions
-            with alike remembered effects, so that set A's two drives get half of the draws rather than
-            a third; ``"action"``, every action, as the paper's robot. A continued run must be given the same.
-        reasons: how splitting and refinement choose their reason (``Agent(reasons=...)``,
-            :mod:`sbl_engine.learner.division`): ``"evidence"`` (default) or the paper's ``"first"``. A continued
-            run must be given the same.
-        detour_ends_in_view: the detour of exploration after failed plans ends when a plan is found with
-            every feature of the goal scene in view (``Agent(detour_ends_in_view=True)``; measured and not the
-            robot's default, ``docs/algorithm.md``, *A detour ends at a plan with the goal in view*). A continued
-            run must be given the same.
-        approach: at a search that finds no plan, exploration takes the first step of the way to the forecast
-            the search estimated nearest the goal (``Agent(approach=...)``): ``"in-view"`` (default, the robot's),
-            the nearest that keeps every feature of the goal scene in view; ``"any"``, any such
-            forecast (measured and not the default); ``"off"``, drawn, as the paper's robot
-            (``docs/algorithm.md``, *No plan, the first step towards the nearest forecast in view*). A continued
-            run must be given the same.
-        step_check: how a plan step is judged to have come out as expected (``Agent(step_check=...)``):
-            ``"rules"`` (default, the robot's), when none of the prediction rules it relied on
-            was surprised, or, for a step that hoped for an abstract rule, when its outcome matches its
-            forecast; ``"forecast"``, only when its outcome matches its forecast (``docs/algorithm.md``, *A step
-            judged by its rules*). A continued run must be given the same.
+        on_world: called with the robot once it is placed, before the first action: the console
+            names each feature with its colour from ``robot.perceptor.alias``.
 
     Raises:
-        ModelError: an unknown preset, a bad goal, or ``max_actions``/``goal_after`` negative.
+        ModelError: an unknown preset, a bad goal, ``max_actions``/``goal_after`` negative, or, continuing
+            a run, settings or a preset other than the saved ones.
         RobotError: the saved pose does not fit in this world's box.
     """
     chosen = preset if isinstance(preset, Preset) else _preset(preset)
-    if max_actions < 0 or goal_after < 0:
+    if max_actions < 0 or (goal_after is not None and goal_after < 0):
         raise ModelError("max_actions and goal_after must not be negative")
     start = time.perf_counter()
     robot = environment_for(world, chosen, seed)
-    remembered = resume.learner.environment if resume is not None and resume.learner else None
+    state = resume.learner if resume is not None else None
+    remembered = state.environment if state is not None else None
     saved = remembered if continue_run else None
     if saved is not None:
+        if saved.preset is not None and saved.preset != chosen.name:
+            raise ModelError(f"preset is {chosen.name}, but the model was learned with set {saved.preset}")
         robot.restore(saved)
+        pursued = state is not None and (state.goal_scene is not None or state.goal_condition is not None)
+        if goal is None and (saved.goal is None or pursued):
+            goal, goal_after = saved.run_goal, saved.goal_after if goal_after is None else goal_after
     elif remembered is not None:
         robot.remember(remembered.features)
+    goal_after = 0 if goal_after is None else goal_after
+    if on_world is not None:
+        on_world(robot)
     target, scene = _goal(robot, goal)
     if operator is None and chosen.selection == "human":
         operator = scripted_operator(seed)
         if saved is not None and saved.operator is not None:
             operator.restore(saved.operator)
-    settings: dict[str, object] = {
+    if state is not None:
+        settings = resumed_settings(state, settings) if continue_run or settings is None else settings
+    timed = TimedEnvironment(robot)
+    arguments: dict[str, Any] = {
         "exploration": "random" if chosen.selection == "random" else "biased",
-        "explore_by": explore_by,
-        "reasons": reasons,
         "operator": operator,
         "significance": robot_significance(robot),
+        "settings": settings,
     }
-    if branching is not None:
-        settings["branching"] = branching
-    if priority_learning is not None:
-        settings["priority_learning"] = priority_learning
-    if feature_abstraction:
-        settings["feature_abstraction"] = True
-    if reach_by_plan:
-        settings["reach_by_plan"] = True
-    if detour_ends_in_view:
-        settings["detour_ends_in_view"] = True
-    if approach != "off":
-        settings["approach"] = approach
-    if step_check != "forecast":
-        settings["step_check"] = step_check
-    settings.update(reliability_settings(success_rates, forgetting, planner if planner is not None else ROBOT_PLANNER))
     if scene is not None:
-        settings["matcher"] = partial(_sees, robot)
-    if resume is not None and resume.learner is not None:
-        agent = Agent.resume(resume, None, robot, **settings)
+        arguments["matcher"] = partial(_sees, robot)
+    if state is not None:
+        agent = Agent(timed, model=resume, state=state, **arguments)
         if saved is None:
             agent.observe()
     else:
-        agent = Agent(robot, seed=seed, priority=chosen.priority, model=resume, world=robot.world.name, **settings)  # type: ignore[arg-type]
+        agent = Agent(timed, seed=seed, priority=chosen.priority, model=resume, world=robot.world.name, **arguments)
     text = scene if scene is not None else (str(target) if target is not None else None)
-    run = _Run(chosen, seed, robot, operator, target, scene, text, goal_after, max_actions)
+    run = _Run(chosen, seed, robot, operator, target, scene, text, goal_after, max_actions, timed)
     run.assigned = saved is not None and text is not None and saved.goal == text
     first = agent.counters.actions if continue_run else 0
     if run.assigned and agent.goal is None:
         first = max_actions
     return _live(agent, run, first, on_event, checkpoint, start, on_step)
-
-
-def reliability_settings(
-    success_rates: bool, forgetting: Forgetting | None, planner: PlannerSettings = ROBOT_PLANNER
-) -> dict[str, object]:
-    """The agent's keyword arguments for the success-rate and forgetting switches, with ``planner`` (given a
-    ``reliability_cost`` when success rates are on); only the planner when both are off."""
-    settings: dict[str, object] = {"planner": planner}
-    if success_rates:
-        settings["success_rates"] = True
-        settings["planner"] = replace(planner, reliability_cost=RELIABILITY_COST)
-    if forgetting is not None:
-        settings["forgetting"] = forgetting
-    return settings
 
 
 @dataclass(slots=True)
@@ -472,6 +411,7 @@ class _Run:
     goal_text: str | None
     goal_after: int
     max_actions: int
+    timed: TimedEnvironment
     assigned: bool = False
 
     def wanted(self) -> bool:
@@ -481,13 +421,21 @@ class _Run:
     def assignment(self) -> GoalScene | Clause | None:
         """The goal to give the agent now: a goal scene is perceived now, as the world looks now."""
         if self.scene is not None:
-            return GoalScene(self.robot.goal_observation(self.scene))
+            return GoalScene(self.robot.goal_observation(self.scene), self.scene)
         return self.goal
 
     def environment(self) -> EnvironmentState:
         """The robot's world now, with the goal assigned and set E's scripted operator."""
         operator = self.operator.state() if isinstance(self.operator, ScriptedOperator) else None
-        return replace(self.robot.state(), goal=self.goal_text if self.assigned else None, operator=operator)
+        goal = self.goal_text if self.assigned else None
+        return replace(
+            self.robot.state(),
+            goal=goal,
+            operator=operator,
+            preset=self.chosen.name,
+            run_goal=self.goal_text,
+            goal_after=self.goal_after if self.goal_text is not None else 0,
+        )
 
 
 def _with_environment(model: WorldModel, environment: EnvironmentState | None) -> WorldModel:
@@ -571,6 +519,8 @@ def _result(
         plan_length=plan_lengths[-1] if last is not None and last.by_plan and plan_lengths else None,
         goal_at=counters.actions if last is not None else None,
         seconds=time.perf_counter() - start,
+        environment_seconds=run.timed.seconds,
+        goal=run.goal_text,
         surprises_by_third=_thirds(surprised),
         agent=agent,
         environment=run.environment(),

@@ -31,6 +31,8 @@ from typing import Any
 
 import numpy as np
 
+from sbl_engine.settings import Settings
+
 from .presets import PRESETS
 
 __all__ = [
@@ -116,13 +118,19 @@ def _summary(result: Any) -> dict[str, Any]:
     return dict(result) if isinstance(result, dict) else dict(result.summary())
 
 
-def run_trial(trial: Trial, run: RunFunction | None = None, max_reruns: int = MAX_RERUNS) -> dict[str, Any]:
+def run_trial(
+    trial: Trial, run: RunFunction | None = None, max_reruns: int = MAX_RERUNS, settings: Settings | None = None
+) -> dict[str, Any]:
     """Run ``trial``, rerunning it while the goal is reached without a plan.
+
+    A trial is the paper's: it ends when the goal is first seen, by plan or not, whatever
+    ``settings`` say of ``acting.until``; one that saw it by chance is rerun.
 
     Args:
         trial: what to run.
         run: the run function (:func:`~.run.run_learning` by default; injected by tests).
         max_reruns: the most reruns.
+        settings: the learner's and the planner's settings (the defaults when ``None``).
 
     Returns:
         The kept run's summary with the trial's ``trial_seed``, ``goal``, ``goal_after``, the
@@ -132,6 +140,7 @@ def run_trial(trial: Trial, run: RunFunction | None = None, max_reruns: int = MA
         from .run import run_learning
 
         run = run_learning
+    chosen = (settings if settings is not None else Settings()).replace(until="seen")
     for attempt in range(max_reruns + 1):
         summary = _summary(
             run(
@@ -141,6 +150,7 @@ def run_trial(trial: Trial, run: RunFunction | None = None, max_reruns: int = MA
                 max_actions=trial.max_actions,
                 goal=trial.goal,
                 goal_after=trial.goal_after,
+                settings=chosen,
             )
         )
         by_chance = bool(summary["goal_reached"]) and not bool(summary["reached_by_plan"])
@@ -175,6 +185,7 @@ def sweep(
     on_result: Callable[[dict[str, Any]], None] | None = None,
     finished: Mapping[Trial, dict[str, Any]] | None = None,
     on_trial: Callable[[Trial, dict[str, Any]], None] | None = None,
+    settings: Settings | None = None,
 ) -> list[dict[str, Any]]:
     """Run every set of ``sets`` for seeds ``0 .. seeds-1``, and return the trials' results in order.
 
@@ -194,6 +205,7 @@ def sweep(
         finished: results of trials run before (a resumed sweep's :class:`~.journal.Journal`):
             these trials are not run again and their results take their places.
         on_trial: called with each trial run now and its result, as it arrives (to journal it).
+        settings: the learner's and the planner's settings for every trial (the defaults when ``None``).
 
     Raises:
         ValueError: an unknown set, or ``seeds``/``max_actions`` out of range.
@@ -201,7 +213,7 @@ def sweep(
     trials = trials_of(sets, seeds, world, max_actions)
     done = dict(finished or {})
     pending = sorted((trial for trial in trials if trial not in done), key=lambda trial: trial.seed)
-    task = partial(run_trial, run=run) if run is not None else run_trial
+    task = partial(run_trial, run=run, settings=settings)
     results: Iterable[dict[str, Any]] = map(task, pending) if executor is None else executor.map(task, pending)
     for trial, result in zip(pending, results, strict=True):
         done[trial] = result

@@ -20,7 +20,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sbl_engine.environment import TimedEnvironment
 from sbl_engine.learner import Agent, Event, GoalReached
+from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import Clause, ModelError
 from sbl_rules.notation import parse_condition
@@ -54,6 +56,7 @@ class SymbolicRun:
     agent: Agent
     seconds: float
     goal_at: int | None
+    environment_seconds: float = 0.0
 
     def summary(self) -> dict[str, object]:
         """The run's figures as plain JSON data."""
@@ -69,6 +72,7 @@ class SymbolicRun:
             "goal_reached": self.goal_at is not None,
             "goal_at": self.goal_at,
             "seconds": round(self.seconds, 3),
+            "environment_seconds": round(self.environment_seconds, 3),
         }
 
 
@@ -78,14 +82,16 @@ def run_symbolic(
     max_actions: int = 400,
     goal: str | Clause | None = None,
     on_event: Callable[[Event], None] | None = None,
+    settings: Settings | None = None,
 ) -> SymbolicRun:
     """Learn in the symbolic world ``world`` for ``max_actions`` actions, or until ``goal`` is reached.
 
-    ``goal`` is a condition clause (text or parsed), given from the start.
+    ``goal`` is a condition clause (text or parsed), given from the start; ``settings`` are the
+    learner's and the planner's (the defaults when ``None``).
     """
-    environment = grid_world(world, seed)
+    environment = TimedEnvironment(grid_world(world, seed))
     target = parse_condition(goal, source="<goal>") if isinstance(goal, str) else goal
-    agent = Agent(environment, seed=seed, world=world)
+    agent = Agent(environment, seed=seed, world=world, settings=settings)
     if on_event is not None:
         agent.subscribe(on_event)
     start = time.perf_counter()
@@ -95,4 +101,4 @@ def run_symbolic(
         if any(isinstance(event, GoalReached) for event in agent.step()):
             goal_at = agent.counters.actions
             break
-    return SymbolicRun(world, seed, agent, time.perf_counter() - start, goal_at)
+    return SymbolicRun(world, seed, agent, time.perf_counter() - start, goal_at, environment.seconds)

@@ -21,12 +21,10 @@ Each :meth:`Agent.step` performs one action:
    (the search from the same observation would find it again). After ``patience``
    plans in a row were dropped or not found, the agent explores
    for ``detour`` actions before it plans again, so that learning can mend the
-   rules the plans relied on; with ``detour_ends_in_view``, a plan found on the
-   detour while every feature of the goal scene is in view ends it (such a plan
-   counts on no hope); with ``approach``, the action after a search that found
-   no plan is the first step of the way to the forecast the search estimated
-   nearest the goal, when there is one nearer than now (with ``"in-view"``, one
-   that keeps the goal scene's features all in view);
+   rules the plans relied on; with ``approach`` ``"in-view"`` (the default), the action after a
+   search that found no plan is the first step of the way to the forecast the search estimated
+   nearest the goal, among those that keep the goal scene's features all in view, when there is
+   one nearer than now;
 6. when the goal is seen, it is reached and cleared.
 
 Goals may be given before, during or after learning and changed at any time
@@ -38,6 +36,7 @@ state saves and resumes exactly (:meth:`Agent.to_model`, :meth:`Agent.state`,
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -47,7 +46,8 @@ from sbl_rules import DEFAULT_PRIORITY, Clause, ModelError, Observation, Provena
 from sbl_rules.ops import Op
 
 from ..planning.goals import Goal, GoalCondition, GoalScene, SceneMatcher, ToleranceMatcher, as_goal
-from ..planning.planner import DEFAULT_SETTINGS, Plan, PlannerSettings, PlanStep, Transition, search, settled
+from ..planning.planner import Plan, PlannerSettings, PlanStep, Transition, search, settled
+from ..settings import Settings
 from .acting import EXPLORATION, ActionContext, Operator, Pending, consult, explore
 from .branching import Branching
 from .cycle import Learner
@@ -73,33 +73,7 @@ from .priority import OperatorRecord
 from .state import COUNTED, Counters, LearnerState, generator, generator_fields
 from .surprise import EXACT, Significance
 
-__all__ = [
-    "APPROACH",
-    "EXPLORE_BY",
-    "FAILED_TRANSITIONS",
-    "PRIORITY_LEARNING",
-    "REASONS",
-    "STEP_CHECKS",
-    "Agent",
-    "Subscriber",
-]
-
-REASONS = ("evidence", "first")
-"""How splitting and refinement may choose their reason: against every remembered instance
-(:mod:`.division`), or the paper's first in priority order."""
-
-PRIORITY_LEARNING = ("operator", "action")
-"""How the learner may learn creation's operator order (:mod:`.priority`): one order, or one an action."""
-
-EXPLORE_BY = ("action", "effect")
-"""What exploration draws equally often while a goal stands: every action, or every group of alike effects."""
-
-STEP_CHECKS = ("forecast", "rules")
-"""How a plan step is judged to have come out as expected: by its forecast, or by the rules it relied on."""
-
-APPROACH = ("off", "any", "in-view")
-"""After a search that finds no plan, whether exploration steps towards the search's nearest forecast: never
-(the paper's robot), any such forecast, or one that keeps the goal scene in view."""
+__all__ = ["FAILED_TRANSITIONS", "Agent", "Subscriber", "planner_settings", "resumed_settings"]
 
 FAILED_TRANSITIONS = 64
 """How many plan steps that diverged the agent remembers, to plan around them (the oldest go first)."""
@@ -117,76 +91,30 @@ class Agent:
         priority: the surprise-analysis operator priority (the model's, when one is given).
         model: rules to start from (with their instances).
         state: a saved :class:`LearnerState` to resume from (see :meth:`resume`).
-        exploration: ``"biased"`` (default) or ``"random"``.
-        explore_by: what exploration draws equally often while a goal stands: ``"action"``
-            (default), every action, as the paper's robot does; or ``"effect"``, every group of
-            actions whose remembered effects are alike, learned from the last
-            :data:`~.evidence.CAPACITY` instances, leaving out the actions just tried in vain from the
-            view the robot has now (:mod:`.effects`; with ``reasons="first"`` the learner remembers
-            none, and draws are by action). Without a goal, draws are by action either way. Not saved:
-            give it again to :meth:`resume`.
+        settings: every setting of the learner and the planner (:class:`~sbl_engine.settings.Settings`; the
+            defaults when ``None``). Saved in the learner state, and restored by :meth:`resume`.
+        exploration: ``"biased"`` (default) or ``"random"``: how Table 1's preset selects actions.
         operator: confirms or overrides each action (section VII.E).
         goal: a goal scene (:class:`~sbl_rules.Observation`), a condition clause, or a goal.
-        verify: prove every split, refinement and abstraction (raises on a violated identity).
         matcher: decides when a goal scene counts as seen (default :class:`ToleranceMatcher`).
-        planner: the planner's bounds.
-        semantic_duplicates: compare new rules with stored ones by the prover's equivalence too.
         world: the world's name, for the model's provenance.
-        patience: how many plans in a row may fail before the agent explores instead.
-        detour: how many exploratory actions it then takes before planning again.
-        detour_ends_in_view: while on such a detour, plan whenever every feature of the goal scene is
-            in view (a plan from there counts on no guess), and end the detour when a plan is found;
-            a search that finds none is no setback. Off (default): the detour is always taken whole.
-        significance: the smallest differences surprise analysis notices (none by default).
-        reasons: how splitting and refinement choose their reason: ``"evidence"`` (default), the
-            shortest clause that divides every one of the last :data:`~.evidence.CAPACITY` distinct
-            instances of the rule's region by outcome, a rule or pair that no clause divides becoming
-            probabilistic (:mod:`.division`); or ``"first"``, the paper's first in priority order.
-        branching: with ``reasons="first"``, where no reason explains a surprise, the rule carries
-            alternative predictions with their counts instead (:mod:`.branching`, section VIII); ``None``
-            (default) is the paper's learner. Not saved: give it again to :meth:`resume`.
-        priority_learning: learn the order in which creation applies the operators (section VIII):
-            per operator, count the validations and surprises of the rules whose ``P1`` it found, and
-            order the relations by their smoothed surprise rate, lowest first (:mod:`.priority`);
-            ``"operator"`` keeps one order for all actions, ``"action"`` one order an action.
-            ``None`` (default): the paper's given order. The model's ``priority`` stays the given
-            order; :meth:`creation_priority` is the adapted one.
-        feature_abstraction: give a feature that no rule of an action names yet (a wall not yet
-            experienced) the rules of that action's feature schemas — rules the same up to a renaming
-            of the feature, over two or more features (:mod:`sbl_rules.roles`) — that hold on the
-            instance, as if learned (:mod:`.transfer`). Off by default (the paper's learner).
-        success_rates: count every rule's trials and successes, saved in the model
-            (:mod:`.forgetting`); abstract rules count the plan steps that relied on them. The
-            planner prefers reliable rules when its settings give a ``reliability_cost``.
-            Off (default), models are saved exactly as the paper's learner saves them.
-        forgetting: forget a rule whose success rate falls below the threshold after enough
-            trials, repairing its complement (counts as ``success_rates`` does); ``None``
-            (default) keeps every rule, as the paper does. Neither switch is saved: give the
-            same ones to :meth:`resume`.
-        reach_by_plan: a goal is reached only at the end of an action its plan chose. Seen
-            after any other action (exploration, an operator's choice, a move by hand, or when it
-            is given), it stays the goal (:class:`~.events.GoalSeen`) and the agent explores until
-            it is out of view, then plans back to it: the paper's criterion of success, "a feasible
-            plan ... without any random actions" (section VII.A). Off (default), a goal seen is
-            reached however it was seen. Not saved: give it again to :meth:`resume`.
-        approach: at a search that finds no plan, the exploratory action is the first step of the way to the
-            forecast the search estimated nearest the goal, when one counts on no feature out of view and
-            is estimated nearer than now: with ``"any"``, any such forecast
-            (:attr:`~sbl_engine.planning.SearchResult.closest`); with ``"in-view"``, one in which every
-            feature of the goal scene is in view, as at the start
-            (:attr:`~sbl_engine.planning.SearchResult.closest_in_view`). Otherwise, and on the rest of a
-            detour, exploration draws as set. ``"off"`` (default): every exploratory action is drawn, as
-            the paper's robot does (the simulated robot's runs, :func:`~sbl_engine.experiments.run_learning`,
-            take ``"in-view"``). Not saved: give it again to :meth:`resume`.
-        step_check: how a plan step is judged to have come out as expected: ``"forecast"`` (default), when the
-            outcome matches the step's expected observation by the scene matcher; ``"rules"``, also when it
-            does not but the step relied on prediction rules only and none of them was surprised (the paper's
-            plan is a sequence of rules, each one's predictions meeting the next one's conditions; the
-            forecast's magnitudes and the features no rule predicts are the planner's extrapolation). A step
-            that relied on an abstract rule is judged by its forecast either way: nothing validates it.
-            The simulated robot's runs (:func:`~sbl_engine.experiments.run_learning`) take ``"rules"``
-            (``docs/algorithm.md``, *A step judged by its rules*). Not saved: give it again to
-            :meth:`resume`.
+        significance: the smallest differences surprise analysis notices (none by default): the
+            environment's sensing, not a setting.
+
+    What each setting does is in :mod:`sbl_engine.settings` and ``docs/algorithm.md``. In brief:
+    ``learner.reasons`` says how splitting and refinement choose their reason (``"evidence"``, the shortest
+    clause that divides the last :data:`~.evidence.CAPACITY` distinct instances of the rule's region by
+    outcome, a region no clause divides becoming probabilistic, :mod:`.division`; or the paper's ``"first"``).
+    ``acting.explore_by`` says what exploration draws equally often while a goal stands (every group of
+    actions with alike remembered effects, :mod:`.effects`, or every action); ``acting.approach`` whether a
+    search that finds no plan is followed by the first step towards its nearest forecast that keeps the goal
+    scene in view; ``acting.step_check`` whether a plan step is judged by the rules it relied on or by its
+    forecast; ``acting.until`` whether a goal is reached only at the end of an action its plan chose (the
+    paper's criterion of success, "a feasible plan ... without any random actions", section VII.A: a goal
+    seen otherwise stays the goal, :class:`~.events.GoalSeen`) or whenever it is seen. ``beyond`` holds
+    section VIII's extensions: branching (with the paper's reasons), learned operator priority
+    (:mod:`.priority`), feature abstraction (:mod:`.transfer`), success rates and forgetting
+    (:mod:`.forgetting`).
 
     Raises:
         ModelError: the environment's actions are unusable, or the model's rules
@@ -201,75 +129,53 @@ class Agent:
         priority: tuple[Op, ...] = DEFAULT_PRIORITY,
         model: WorldModel | None = None,
         state: LearnerState | None = None,
+        settings: Settings | None = None,
         exploration: str = "biased",
-        explore_by: str = "action",
         operator: Operator | None = None,
         goal: Goal | Observation | Clause | None = None,
-        verify: bool = False,
         matcher: SceneMatcher | None = None,
-        planner: PlannerSettings = DEFAULT_SETTINGS,
-        semantic_duplicates: bool = True,
         world: str | None = None,
-        patience: int = 3,
-        detour: int = 3,
-        detour_ends_in_view: bool = False,
         significance: Significance = EXACT,
-        reasons: str = "evidence",
-        branching: Branching | None = None,
-        priority_learning: str | None = None,
-        feature_abstraction: bool = False,
-        success_rates: bool = False,
-        forgetting: Forgetting | None = None,
-        reach_by_plan: bool = False,
-        approach: str = "off",
-        step_check: str = "forecast",
     ) -> None:
         if exploration not in EXPLORATION:
             raise ModelError(f"unknown exploration {exploration!r}: expected one of {list(EXPLORATION)}")
-        if explore_by not in EXPLORE_BY:
-            raise ModelError(f"unknown explore_by {explore_by!r}: expected one of {list(EXPLORE_BY)}")
-        if approach not in APPROACH:
-            raise ModelError(f"unknown approach {approach!r}: expected one of {list(APPROACH)}")
-        if step_check not in STEP_CHECKS:
-            raise ModelError(f"unknown step check {step_check!r}: expected one of {list(STEP_CHECKS)}")
-        if reasons not in REASONS:
-            raise ModelError(f"unknown reasons {reasons!r}: expected one of {list(REASONS)}")
-        if priority_learning is not None and priority_learning not in PRIORITY_LEARNING:
-            raise ModelError(
-                f"unknown priority learning {priority_learning!r}: expected one of {list(PRIORITY_LEARNING)} or None"
-            )
+        chosen = settings if settings is not None else Settings()
+        self.settings = chosen
+        """The settings this agent learns and plans with."""
+        learner, acting, beyond = chosen.learner, chosen.acting, chosen.beyond
         self._env = environment
         self._actions = check_actions(environment)
         rules = model.rules if model is not None else ()
         _check_rule_actions(rules, self._actions)
         self._memory = RuleMemory(rules)
         self._provenance = model.provenance if model is not None else Provenance(world=world, seed=seed)
+        learning = beyond.priority_learning
         self._learner = Learner(
             self._memory,
             model.priority if model is not None else priority,
             next_rule_id=_next_number(rules),
-            verify=verify,
-            semantic_duplicates=semantic_duplicates,
+            verify=learner.verify,
+            semantic_duplicates=learner.semantic_duplicates,
             significance=significance,
-            experience=Experience() if reasons != "first" else None,
-            branching=branching,
-            operators=OperatorRecord(per_action=priority_learning == "action") if priority_learning else None,
-            feature_abstraction=feature_abstraction,
-            counting=success_rates,
-            forgetting=forgetting,
+            experience=Experience() if learner.reasons != "first" else None,
+            branching=Branching(beyond.max_branches) if beyond.branching else None,
+            operators=OperatorRecord(per_action=learning == "action") if learning else None,
+            feature_abstraction=beyond.feature_abstraction,
+            counting=beyond.success_rates,
+            forgetting=(
+                Forgetting(beyond.forget_threshold, beyond.forget_min_trials, beyond.forget_horizon)
+                if beyond.forget
+                else None
+            ),
         )
         self._exploration, self._operator = exploration, operator
-        self._explore_by = explore_by
+        self._explore_by = acting.explore_by
         self._matcher: SceneMatcher = matcher if matcher is not None else ToleranceMatcher()
-        self._planner = planner
-        if patience < 1 or detour < 0:
-            raise ModelError("patience must be at least 1 and detour not negative")
-        self._patience, self._detour = patience, detour
-        self._detour_ends_in_view = detour_ends_in_view
-        self._detour_began_in_view = False
-        self._reach_by_plan = reach_by_plan
-        self._approach = approach
-        self._step_check = step_check
+        self._planner = planner_settings(chosen)
+        self._patience, self._detour = acting.patience, acting.detour
+        self._reach_by_plan = acting.until == "plan"
+        self._approach = acting.approach
+        self._step_check = acting.step_check
         self._toward: PlanStep | None = None
         self._setbacks = 0
         self._exploring = 0
@@ -294,20 +200,21 @@ class Agent:
         model: WorldModel,
         state: LearnerState | None = None,
         environment: Environment | None = None,
-        **settings: object,
+        settings: Settings | None = None,
+        **arguments: Any,
     ) -> Agent:
         """An agent that goes on exactly where the one that saved ``model`` and ``state`` stopped.
 
         ``state`` defaults to the one the model carries (``model.learner``, as
         :meth:`to_model` saves it): ``Agent.resume(load_model(path),
         environment=world)``. The environment (required) must be restored to the
-        pose it had; ``settings`` are the keyword arguments of the constructor
-        that are not saved (exploration, explore_by, operator, verify, matcher, planner,
-        semantic_duplicates, patience, detour, detour_ends_in_view, significance, reasons, branching,
-        priority_learning, feature_abstraction, success_rates, forgetting, reach_by_plan, approach, step_check).
+        pose it had. The settings are the saved ones; ``settings``, when given, must be the same
+        (a state saved without settings takes them). ``arguments`` are the constructor's that
+        describe the environment rather than the learner (exploration, operator, matcher, significance).
 
         Raises:
-            ModelError: no state is given and the model carries none.
+            ModelError: no state is given and the model carries none; the saved settings are not valid;
+                ``settings`` differ from the saved ones (the message names the first that differs).
             TypeError: no environment is given.
         """
         if environment is None:
@@ -316,7 +223,7 @@ class Agent:
             state = model.learner
         if state is None:
             raise ModelError("the model carries no learner state to resume (it was not saved by a learner)")
-        return cls(environment, model=model, state=state, **settings)  # type: ignore[arg-type]
+        return cls(environment, model=model, state=state, settings=resumed_settings(state, settings), **arguments)
 
     def _restore(self, state: LearnerState) -> None:
         self._seed = state.seed
@@ -338,7 +245,6 @@ class Agent:
             self._plan_failed = (state.plan_failed_model, state.plan_failed_at)
         self._failed = [(obs, tuple(ids)) for obs, ids in state.failed_transitions]
         self._setbacks, self._exploring = state.setbacks, state.exploring
-        self._detour_began_in_view = state.detour_began_in_view
         if self._learner.experience is not None:
             self._learner.experience = Experience(state.experience)
         if self._learner.operators is not None:
@@ -502,10 +408,6 @@ class Agent:
     def _choose(self, step: int, before: Observation, events: list[Event]) -> tuple[str, Source, str, PlanStep | None]:
         if self._exploring > 0:
             self._exploring -= 1
-            if self._detour_ends_in_view and not self._detour_began_in_view and self._scene_in_view(before):
-                self._ensure_plan(step, before, events, setback=False)
-                if self._plan:
-                    self._exploring = 0
         elif self._goal is not None:
             self._ensure_plan(step, before, events)
         plan_step = self._plan[0] if self._plan else None
@@ -540,12 +442,7 @@ class Agent:
             return tuple(action for action in drawn if action not in vain) or drawn
         return self._actions
 
-    def _scene_in_view(self, observation: Observation) -> bool:
-        """Whether the goal is a scene and every one of its features is in ``observation``."""
-        goal = self._goal
-        return isinstance(goal, GoalScene) and goal.scene.features.keys() <= observation.features.keys()
-
-    def _ensure_plan(self, step: int, before: Observation, events: list[Event], setback: bool = True) -> None:
+    def _ensure_plan(self, step: int, before: Observation, events: list[Event]) -> None:
         if self._plan:
             if self._applies(self._plan[0], before):
                 return
@@ -569,12 +466,11 @@ class Agent:
         )
         if result.plan is None or not result.plan.steps:
             self._plan_failed = (fingerprint, before)
-            way = {"any": result.closest, "in-view": result.closest_in_view}.get(self._approach)
-            if setback and way is not None and way.steps:
+            way = result.closest_in_view if self._approach == "in-view" else None
+            if way is not None and way.steps:
                 self._toward = way.steps[0]
             self._publish(events, PlanNotFound(step, result.expanded))
-            if setback:
-                self._setback()
+            self._setback()
             return
         self._plan_failed = None
         self._plan = list(result.plan.steps)
@@ -637,7 +533,6 @@ class Agent:
         self._setbacks += 1
         if self._setbacks >= self._patience:
             self._setbacks, self._exploring = 0, self._detour
-            self._detour_began_in_view = self._detour_ends_in_view and self._scene_in_view(self._observation)
 
     def to_model(self) -> WorldModel:
         """The world model learned so far: every rule with its last successful instance, and the learner's state.
@@ -674,12 +569,46 @@ class Agent:
             failed_transitions=tuple(self._failed),
             setbacks=self._setbacks,
             exploring=self._exploring,
-            detour_began_in_view=self._detour_began_in_view,
+            settings=self.settings.to_data(),
             experience=tuple(self._learner.experience) if self._learner.experience is not None else (),
             operator_counts=operators.saved_counts() if operators is not None else (),
             rule_operators=operators.saved_origins() if operators is not None else (),
             environment=None,
         )
+
+
+def planner_settings(settings: Settings) -> PlannerSettings:
+    """The plan search's bounds that ``settings`` give: its ``planner`` section, with the reliability cost only
+    when ``beyond.success_rates`` counts the rules' successes."""
+    planner = settings.planner
+    return PlannerSettings(
+        budget=planner.budget,
+        max_length=planner.max_length,
+        abstract=planner.abstract,
+        uncertainty_cost=planner.uncertainty_cost,
+        magnitudes=planner.magnitudes,
+        reliability_cost=planner.reliability_cost if settings.beyond.success_rates else 0.0,
+        combinations=planner.combinations,
+    )
+
+
+def resumed_settings(state: LearnerState, given: Settings | None = None) -> Settings:
+    """The settings a resumed learner runs with: those ``state`` saved, which ``given`` must equal.
+
+    A state saved without settings runs with ``given``, or the defaults.
+
+    Raises:
+        ModelError: the saved settings are not valid, or ``given`` differs from them.
+    """
+    if state.settings is None:
+        return given if given is not None else Settings()
+    saved = Settings.from_data(state.settings, "the model's saved settings")
+    if given is not None and given != saved:
+        name = given.differences(saved)[0]
+        section, field = name.split(".")
+        mine, theirs = getattr(getattr(given, section), field), getattr(getattr(saved, section), field)
+        raise ModelError(f"settings {name} is {mine!r}, but the model was learned with {theirs!r}")
+    return saved
 
 
 def _relied_on_surprised(done: PlanStep, events: tuple[Event, ...]) -> bool:

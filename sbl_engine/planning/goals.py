@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from sbl_engine.semantics import condition_holds, holds
 from sbl_rules import And, Atom, Clause, Constant, ModelError, Observation, Or
@@ -73,9 +73,10 @@ class ToleranceMatcher:
 
 @dataclass(frozen=True, slots=True)
 class GoalScene:
-    """A goal scene: an observation to be seen again."""
+    """A goal scene: an observation to be seen again, and the name people know it by (when it has one)."""
 
     scene: Observation
+    name: str | None = field(default=None, compare=False)
 
     def reached(self, observation: Observation, matcher: SceneMatcher) -> bool:
         """Whether ``observation`` counts as the scene by ``matcher``."""

@@ -16,8 +16,10 @@ can name what the rule predicted before it was split or refined.
 
 from __future__ import annotations
 
+import re
 import sys
-from collections.abc import Iterable, Mapping
+import textwrap
+from collections.abc import Callable, Iterable, Mapping
 from typing import TextIO
 
 from sbl_rules import Rule
@@ -46,7 +48,37 @@ from ..learner.events import (
 from ..learner.state import Counters
 from ..planning.goals import GoalScene
 
-__all__ = ["EventPrinter", "ProgressPrinter", "format_counters", "format_event"]
+__all__ = ["WIDTH", "EventPrinter", "ProgressPrinter", "described", "fitted", "format_counters", "format_event"]
+
+WIDTH = 100
+"""The widest console line: longer ones are wrapped, the rest indented under the first's text."""
+
+_NAME = re.compile(r"\b[A-Za-z][A-Za-z0-9_]*\b")
+
+
+def described(line: str, describe: Callable[[str], str] | None) -> str:
+    """``line`` with every name ``describe`` knows followed by what it is: ``OBJ1`` as ``OBJ1 (red)``.
+
+    ``describe`` gives a name's description, or the name itself when it has none.
+    """
+    if describe is None:
+        return line
+
+    def name(found: re.Match[str]) -> str:
+        word = found.group(0)
+        what = describe(word)
+        return word if what == word else f"{word} ({what})"
+
+    return _NAME.sub(name, line)
+
+
+def fitted(line: str, width: int = WIDTH, indent: int = 7) -> str:
+    """``line`` wrapped at spaces to ``width`` columns, the continuation lines indented by ``indent``."""
+    if len(line) <= width:
+        return line
+    return textwrap.fill(
+        line, width=width, subsequent_indent=" " * indent, break_long_words=False, break_on_hyphens=False
+    )
 
 
 def _action(event: ActionChosen) -> str:
@@ -67,7 +99,8 @@ def _goal(event: GoalSet) -> str:
     if event.goal is None:
         return "Goal cleared"
     if isinstance(event.goal, GoalScene):
-        return f"Goal set: the scene {format_observation(event.goal.scene)}"
+        named = f"{event.goal.name}, " if event.goal.name else ""
+        return f"Goal set: {named}the scene {format_observation(event.goal.scene)}"
     return f"Goal set: {format_clause(event.goal.clause)}"
 
 
@@ -113,7 +146,8 @@ def format_event(event: Event, rules: Mapping[str, Rule] | None = None) -> str:
     if isinstance(event, GoalSeen):
         return "Goal seen without a plan: it stays the goal until a plan reaches it"
     if isinstance(event, GoalReached):
-        return "Goal reached by the plan" if event.by_plan else "Goal reached"
+        named = f" {event.goal.name}" if isinstance(event.goal, GoalScene) and event.goal.name else ""
+        return f"Goal{named} reached by the plan" if event.by_plan else f"Goal{named} reached"
     raise TypeError(f"not a learner event: {type(event).__name__}")
 
 
@@ -179,14 +213,19 @@ class ProgressPrinter:
     every ``every`` actions a line of the running totals. ``sbl demo``,
     ``sbl learn`` and ``sbl plan`` print their live trace with it.
 
+    Lines are wrapped to :data:`WIDTH` columns; with ``describe`` (:meth:`name_features`), each feature
+    is printed with what it is, its colour for the robot: ``OBJ1 (red)``.
+
     Args:
         stream: where the lines go, flushed per line.
         every: actions between progress lines.
+        describe: a feature's description from its name (the name itself when it has none).
     """
 
-    def __init__(self, stream: TextIO, every: int = 20) -> None:
+    def __init__(self, stream: TextIO, every: int = 20, describe: Callable[[str], str] | None = None) -> None:
         self.stream = stream
         self.every = every
+        self.describe = describe
         self.actions = self.predictions = self.surprises = 0
         self.rules: dict[str, Rule] = {}
         """The rules seen so far, by id, so that a surprise names what its rule predicted."""
@@ -211,6 +250,11 @@ class ProgressPrinter:
                 f"{self.surprises} surprises, {len(self.rules)} rules seen"
             )
 
+    def name_features(self, describe: Callable[[str], str]) -> None:
+        """Print each feature with ``describe(name)`` from now on (``run_learning(on_world=...)`` gives the
+        robot's colour names)."""
+        self.describe = describe
+
     def _write(self, line: str) -> None:
-        self.stream.write(line + "\n")
+        self.stream.write(fitted(described(line, self.describe)) + "\n")
         self.stream.flush()

@@ -5,14 +5,17 @@ succeeding; this plot shows it for one run. The input is the counters after
 each action (``Agent.counters`` collected step by step, or
 :func:`~.series.counters_from_trace` of a trace); the x axis counts actions,
 the y axis the cumulative counts, with ticks at round numbers, a legend and a
-title. The same data give the same bytes, and the file is written atomically.
+title. The x axis ends where the run ended. Marks, vertical lines with a label,
+show where a goal was assigned and where it was reached (:func:`goal_marks` reads
+them from a trace). The same data give the same bytes, and the file is written
+atomically.
 """
 
 from __future__ import annotations
 
 import math
 import os
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Protocol
 
 import cv2
@@ -21,9 +24,25 @@ import numpy as np
 from sbl_rules.io import atomic_write
 
 from .series import counters_from_trace
-from .trace import read_trace
+from .trace import TraceRecord, read_trace
 
-__all__ = ["CURVES", "PLOT_SIZE", "Tally", "nice_ticks", "plot_points", "plot_trace", "render_plot", "write_plot"]
+__all__ = [
+    "CURVES",
+    "PLOT_SIZE",
+    "Mark",
+    "Tally",
+    "goal_marks",
+    "nice_ticks",
+    "plot_points",
+    "plot_trace",
+    "render_plot",
+    "write_plot",
+]
+
+Mark = tuple[int, str]
+"""A vertical line at an action count, with its label."""
+
+_MARK_INK = (120, 120, 120)
 
 PLOT_SIZE: tuple[int, int] = (960, 540)
 """The image's width and height in pixels."""
@@ -72,21 +91,27 @@ def _area(size: tuple[int, int]) -> tuple[int, int, int, int]:
     return _MARGIN["left"], _MARGIN["top"], width - _MARGIN["right"], height - _MARGIN["bottom"]
 
 
-def _ranges(series: Sequence[Tally]) -> tuple[list[int], list[int]]:
+def _ranges(series: Sequence[Tally]) -> tuple[list[int], list[int], int]:
+    """The x ticks (round numbers up to the last action), the y ticks, and the x axis' end: the last action."""
     top = max((getattr(point, name) for point in series for name, _, _ in CURVES), default=0)
-    right = max((point.actions for point in series), default=0)
-    return nice_ticks(right), nice_ticks(top)
+    end = max(1, max((point.actions for point in series), default=0))
+    x_ticks = [tick for tick in nice_ticks(end) if tick <= end]
+    return x_ticks, nice_ticks(top), end
+
+
+def _x(actions: float, end: int, size: tuple[int, int]) -> int:
+    left, _, right, _ = _area(size)
+    return round(left + (right - left) * actions / end)
 
 
 def plot_points(series: Sequence[Tally], size: tuple[int, int] = PLOT_SIZE) -> dict[str, list[tuple[int, int]]]:
     """The pixel of each point of each curve, by counter name (x right, y down)."""
-    x_ticks, y_ticks = _ranges(series)
-    left, top, right, bottom = _area(size)
+    _, y_ticks, end = _ranges(series)
+    _, top, _, bottom = _area(size)
 
     def pixel(actions: int, value: int) -> tuple[int, int]:
-        x = left + (right - left) * actions / x_ticks[-1]
         y = bottom - (bottom - top) * value / y_ticks[-1]
-        return round(x), round(y)
+        return _x(actions, end, size), round(y)
 
     return {name: [pixel(point.actions, getattr(point, name)) for point in series] for name, _, _ in CURVES}
 
@@ -102,7 +127,7 @@ def _text(image: np.ndarray, text: str, origin: tuple[int, int], scale: float = 
 
 
 def _axes(image: np.ndarray, series: Sequence[Tally], size: tuple[int, int]) -> None:
-    x_ticks, y_ticks = _ranges(series)
+    x_ticks, y_ticks, end = _ranges(series)
     left, top, right, bottom = _area(size)
     for value in y_ticks:
         y = round(bottom - (bottom - top) * value / y_ticks[-1])
@@ -110,9 +135,12 @@ def _axes(image: np.ndarray, series: Sequence[Tally], size: tuple[int, int]) -> 
         cv2.line(image, (left - 5, y), (left, y), _INK, 1)
         _text(image, str(value), (left - 9, y), 0.45, "right")
     for value in x_ticks:
-        x = round(left + (right - left) * value / x_ticks[-1])
+        x = _x(value, end, size)
         cv2.line(image, (x, bottom), (x, bottom + 5), _INK, 1)
         _text(image, str(value), (x, bottom + 16), 0.45, "center")
+    if end not in x_ticks:
+        cv2.line(image, (right, bottom), (right, bottom + 5), _INK, 1)
+        _text(image, str(end), (right, bottom + 28), 0.45, "center")
     cv2.line(image, (left, top), (left, bottom), _INK, 1)
     cv2.line(image, (left, bottom), (right, bottom), _INK, 1)
     _text(image, "actions", ((left + right) // 2, bottom + 40), 0.5, "center")
@@ -133,8 +161,22 @@ def _legend(image: np.ndarray, series: Sequence[Tally], size: tuple[int, int]) -
         _text(image, label, (left + 60, y), 0.45)
 
 
+def _marks(image: np.ndarray, series: Sequence[Tally], marks: Sequence[Mark], size: tuple[int, int]) -> None:
+    _, _, end = _ranges(series)
+    _, top, _, bottom = _area(size)
+    for row, (actions, label) in enumerate(sorted(marks)):
+        x = _x(min(max(actions, 0), end), end, size)
+        for y in range(top, bottom, 8):
+            cv2.line(image, (x, y), (x, min(y + 4, bottom)), _MARK_INK, 1)
+        _text(image, label, (x - 4, top + 100 + 18 * (row % 2)), 0.42, "right")
+
+
 def render_plot(
-    series: Sequence[Tally], *, title: str = "Predictions and surprises over actions", size: tuple[int, int] = PLOT_SIZE
+    series: Sequence[Tally],
+    *,
+    title: str = "Predictions and surprises over actions",
+    size: tuple[int, int] = PLOT_SIZE,
+    marks: Sequence[Mark] = (),
 ) -> np.ndarray:
     """The plot as a BGR image (``height x width x 3``, ``uint8``).
 
@@ -142,6 +184,7 @@ def render_plot(
         series: the cumulative counters after each action, in order.
         title: the line at the top.
         size: width and height in pixels (at least 320 x 240).
+        marks: vertical lines at action counts with their labels (``goal assigned``, ``goal reached``).
 
     Raises:
         ValueError: the size is too small for the axes and the legend.
@@ -151,6 +194,7 @@ def render_plot(
         raise ValueError(f"a plot needs at least 320 x 240 pixels, not {width} x {height}")
     image = np.full((height, width, 3), _PAPER, dtype=np.uint8)
     _axes(image, series, size)
+    _marks(image, series, marks, size)
     for (_, _, colour), points in zip(CURVES, plot_points(series, size).values(), strict=True):
         if len(points) == 1:
             cv2.circle(image, points[0], 2, colour, -1, cv2.LINE_AA)
@@ -181,4 +225,23 @@ def plot_trace(trace: str | os.PathLike[str], path: str | os.PathLike[str], **op
         TraceError: the trace has a line that is not a record.
         OSError: a file cannot be read or written.
     """
-    write_plot(path, counters_from_trace(read_trace(trace)), **options)
+    records = read_trace(trace)
+    write_plot(path, counters_from_trace(records), marks=goal_marks(records), **options)
+
+
+def goal_marks(records: Iterable[TraceRecord]) -> list[Mark]:
+    """Where each goal was assigned and where it was reached, from a trace: the action count before the
+    ``GoalSet`` and after the ``GoalReached``, labelled with the goal scene's name when it has one."""
+    marks: list[Mark] = []
+    for record in records:
+        event, step = record.get("event"), record.get("step")
+        if not isinstance(step, int):
+            continue
+        goal = record.get("goal")
+        name = goal.get("name") if isinstance(goal, dict) else None
+        named = f" {name}" if isinstance(name, str) else ""
+        if event == "GoalSet" and goal is not None:
+            marks.append((step, f"goal{named} assigned"))
+        elif event == "GoalReached":
+            marks.append((step + 1, f"goal{named} reached" + (" by plan" if record.get("by_plan") else "")))
+    return marks

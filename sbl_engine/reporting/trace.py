@@ -8,7 +8,7 @@ events of the first action have step 0), ``event`` (the event's class name,
 e.g. ``Surprise``) and the event's own fields in their declared order: rules
 in the paper's notation (``"Rule 3 ~ 1: ... → FORWARD → ..."``), clauses in
 the notation, observations as ``{"features": {name: [size, x, y]}, "sensors":
-{name: reading}}``, plans as their steps, goals as ``{"scene": ...}`` or
+{name: reading}}``, plans as their steps, goals as ``{"scene": ..., "name": ...}`` or
 ``{"condition": ...}``::
 
     {"step": 4, "event": "PredictionSucceeded", "rule_id": "3"}
@@ -86,7 +86,10 @@ def _data(value: object) -> Any:
     if isinstance(value, Plan):
         return {"actions": list(value.actions), "steps": [_step_data(step) for step in value.steps]}
     if isinstance(value, GoalScene):
-        return {"scene": observation_data(value.scene)}
+        scene: dict[str, Any] = {"scene": observation_data(value.scene)}
+        if value.name is not None:
+            scene["name"] = value.name
+        return scene
     if isinstance(value, GoalCondition):
         return {"condition": format_clause(value.clause)}
     if isinstance(value, tuple):

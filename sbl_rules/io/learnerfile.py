@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from pydantic import Field, PlainValidator, StrictBool, WithJsonSchema, model_validator
+from pydantic import Field, PlainValidator, StrictBool, StrictInt, StrictStr, WithJsonSchema, model_validator
 
 from ..learning import (
     COUNTED,
@@ -256,6 +256,12 @@ class EnvironmentV1(StrictModel):
     """The goal the run has assigned, as given: a goal scene's name or a condition clause's text."""
     operator: OperatorV1 | None = None
     """Set E's scripted operator, when the run has one."""
+    preset: Text | None = None
+    """Table 1's set the run was given (``"A"`` ... ``"H"``), when the run saved it."""
+    run_goal: Text | None = None
+    """The goal the run was given, assigned or not yet (a goal scene's name or a condition clause's text)."""
+    goal_after: Count = 0
+    """The life's action count at which the run assigns ``run_goal``."""
 
     @model_validator(mode="after")
     def _features_unique(self) -> EnvironmentV1:
@@ -282,6 +288,9 @@ class EnvironmentV1(StrictModel):
             goal_scenes=tuple((name, scene.to_ast()) for name, scene in self.goal_scenes.items()),
             goal=self.goal,
             operator=OperatorState(operator.rng.to_ast(), operator.pending) if operator is not None else None,
+            preset=self.preset,
+            run_goal=self.run_goal,
+            goal_after=self.goal_after,
         )
 
     @classmethod
@@ -302,6 +311,9 @@ class EnvironmentV1(StrictModel):
                 if operator is not None
                 else None
             ),
+            preset=state.preset,
+            run_goal=state.run_goal,
+            goal_after=state.goal_after,
         )
 
     def to_data(self) -> dict[str, Any]:
@@ -317,6 +329,12 @@ class EnvironmentV1(StrictModel):
             data["goal"] = self.goal
         if self.operator is not None:
             data["operator"] = self.operator.to_data()
+        if self.preset is not None:
+            data["preset"] = self.preset
+        if self.run_goal is not None:
+            data["run_goal"] = self.run_goal
+        if self.goal_after:
+            data["goal_after"] = self.goal_after
         return data
 
 
@@ -378,8 +396,8 @@ class LearnerV1(StrictModel):
     """Plans dropped in a row since the last detour."""
     exploring: Count = 0
     """Exploratory actions left in the current detour."""
-    detour_began_in_view: StrictBool = False
-    """Every feature of the goal scene was in view when the current detour began (written only when true)."""
+    settings: dict[str, dict[str, StrictBool | StrictInt | float | StrictStr | None]] | None = None
+    """The settings the learner ran with, by section (``sbl_engine.settings.Settings``)."""
     experience: tuple[InstanceV1, ...] = ()
     """The learner's recent instances, oldest first (they choose the reasons of splits and refinements)."""
     operator_counts: tuple[OperatorCountV1, ...] = ()
@@ -410,7 +428,7 @@ class LearnerV1(StrictModel):
         """The :class:`~sbl_rules.learning.LearnerState` this describes."""
         return LearnerState(
             **{name: getattr(self, name) for name in _INTEGERS},
-            detour_began_in_view=self.detour_began_in_view,
+            settings=self.settings,
             observation=_observation(self.observation),
             goal_scene=_observation(self.goal_scene),
             goal_condition=self.goal_condition,
@@ -430,7 +448,7 @@ class LearnerV1(StrictModel):
         """The file form of ``state``."""
         return cls(
             **{name: getattr(state, name) for name in _INTEGERS},
-            detour_began_in_view=state.detour_began_in_view,
+            settings=state.settings,
             observation=_file_observation(state.observation),
             goal_scene=_file_observation(state.goal_scene),
             goal_condition=state.goal_condition,

@@ -258,3 +258,33 @@ learner:
       rules: ['1', '11', '13', '17']
   setbacks: 2
   exploring: 0
+  settings:
+    learner:
+      reasons: evidence
+      semantic_duplicates: true
+      verify: false
+    planner:
+      budget: 600
+      max_length: 30
+      abstract: true
+      magnitudes: last
+      combinations: 4
+      uncertainty_cost: 1.0
+      reliability_cost: 1.0
+    acting:
+      explore_by: action
+      approach: 'off'
+      step_check: forecast
+      patience: 3
+      detour: 3
+      until: seen
+    beyond:
+      branching: false
+      max_branches: 4
+      priority_learning: null
+      feature_abstraction: false
+      success_rates: false
+      forget: false
+      forget_threshold: 0.3
+      forget_min_trials: 8
+      forget_horizon: 32

@@ -193,6 +193,30 @@ cases:
     status: 2
     line: "{bad}/too_deep.json:1:50046: nested deeper than 50000 levels, the JSON limit"
 
+  - argv: [learn, --settings, "{bad}/settings_unknown_key.yaml"]
+    status: 2
+    line: "{bad}/settings_unknown_key.yaml:3:3: unknown field 'budgt' (did you mean 'budget'?)"
+  - argv: [learn, --settings, "{tmp}/missing.yaml"]
+    status: 2
+    line: "{tmp}/missing.yaml:1:1: cannot read the file: No such file or directory"
+  - argv: [learn, --budget, "600"]
+    status: 2
+    line: "sbl learn: error: unrecognized arguments: --budget 600 (usage: sbl learn"
+
+  # sbl settings
+  - argv: [settings, --from, "{bad}/settings_bad_value.yaml"]
+    status: 2
+    line: "{bad}/settings_bad_value.yaml:3:10: acting.until: input should be 'plan' or 'seen'"
+  - argv: [settings, --model, "{tmp}/missing.yaml"]
+    status: 2
+    line: "{tmp}/missing.yaml:1:1: cannot read the file: No such file or directory"
+  - argv: [settings, --model, "{models}/paper_box.yaml"]
+    status: 2
+    line: "sbl settings: {models}/paper_box.yaml carries no learner state, so no settings"
+  - argv: [settings, --model, x.yaml, --from, y.yaml]
+    status: 2
+    line: "sbl settings: error: argument --from: not allowed with argument --model"
+
   # sbl plan
   - argv: [plan, --model, "{models}/paper_box.yaml"]
     status: 2

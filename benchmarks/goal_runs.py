@@ -1,34 +1,37 @@
-"""The end-to-end target over many seeds: does the goal come by plan in 9 of any 10?
+"""The end-to-end goal run over many seeds: does the goal come by plan in 9 of any 10?
 
-The target is ``sbl learn --world box --preset A --goal-scene red-blue --goal-after 60
---max-actions 400`` reaching the goal by plan in at least 9 of any 10 seeds. Each seed is
-one such run, through the same :func:`~sbl_engine.experiments.run.run_learning` call as ``sbl
-learn`` makes with its defaults (the robot's planner, the goal pursued until a plan reaches it).
-The report gives every seed's action at which a plan reached the goal (``—``: not within the
-budget) with the chance sightings before it in brackets, in rows of ten seeds, each row's count
-by plan, and two readings of "any 10": the worst row, and the worst ten consecutive seeds. Each
-run also records how far the robot was from the goal scene's pose when the goal was given
-(``distance_at_goal``, inches), and the report counts the runs by plan in bands of that distance:
-what limits the target is crossing the box (``docs/experiments.md``, *The end-to-end goal run*).
+The goal run is ``sbl learn --world box --preset A --goal-scene red-blue --goal-after 60
+--max-actions 400``, and what the report judges is whether it reaches the goal by plan in at least
+9 of any 10 seeds. Each seed is one such run, through the same
+:func:`~sbl_engine.experiments.run.run_learning` call as ``sbl learn`` makes, with the settings of
+``--settings FILE`` (:func:`~sbl_engine.settings.load_settings`; without it the defaults: the
+robot's planner, the goal pursued until a plan reaches it). The report gives every seed's action at
+which a plan reached the goal (``—``: not within the budget) with the chance sightings before it in
+brackets, in rows of ten seeds, each row's count by plan, and two readings of "any 10": the worst
+row, and the worst ten consecutive seeds. Each run also records how far the robot was from the goal
+scene's pose when the goal was given (``distance_at_goal``, inches), and the report counts the runs
+by plan in bands of that distance: what limits the goal run is crossing the box
+(``docs/experiments.md``, *The end-to-end goal run*).
 
 Usage::
 
-    python benchmarks/target.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
+    python benchmarks/goal_runs.py [--seeds 0-39] [--workers K] [--json] [--save FILE]
         [--world W] [--preset P] [--goal-scene NAME] [--goal-after K] [--max-actions K]
-        [--explore-by effect|action] [--support SHARE] [--reasons evidence|first] [--budget N]
-        [--branching] [--detour-ends-in-view] [--size-steps fixed|learned] [--at-least INCHES]
+        [--settings FILE] [--at-least INCHES]
 
-``--json`` prints one JSON object (the arguments, the code's
+``--json`` prints one JSON object (the goal run's arguments as ``goal_run``, the settings that
+differ from the defaults as ``settings``, the code's
 :func:`~sbl_engine.experiments.journal.code_version`, every run and the summary) instead of the
 table; ``--save FILE`` also writes it (atomically). Progress goes to standard error. The table
-depends only on the arguments; the JSON's ``seconds`` are wall-clock time.
+depends only on the arguments; the JSON's ``seconds`` and ``environment_seconds`` are wall-clock
+time.
 
 ``--at-least INCHES`` runs only the seeds whose robot is at least that far from the goal scene's
 pose when the goal is given, found by running each seed up to the goal's assignment first
-(:func:`screen`). The runs that fail start far, so two codes compared on the far seeds alone
-differ where they can; the planner plays no part before the goal is given, so the screen keeps the
-same seeds for any two planners. A screened report is a stratum, not the target: its "9 of any
-10" is not judged.
+(:func:`screen`, with the same settings). The runs that fail start far, so two codes compared on
+the far seeds alone differ where they can; the planner plays no part before the goal is given, so
+the screen keeps the same seeds for any two planners. A screened report is a stratum, not the goal
+run: its "9 of any 10" is not judged.
 """
 
 from __future__ import annotations
@@ -46,53 +49,54 @@ import sys  # noqa: E402
 from bisect import bisect_right  # noqa: E402
 from collections.abc import Callable, Iterable, Sequence  # noqa: E402
 from concurrent.futures import Executor  # noqa: E402
-from dataclasses import asdict, dataclass, replace  # noqa: E402
+from dataclasses import dataclass, field, replace  # noqa: E402
 from itertools import pairwise  # noqa: E402
 from pathlib import Path  # noqa: E402
 from typing import Any  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sbl_engine.cli.arguments import APPROACH, EXPLORE_BY, REASONS, STEP_CHECK, positive, share  # noqa: E402
+from sbl_engine.cli.arguments import creation_priority  # noqa: E402
 from sbl_engine.experiments.journal import code_version  # noqa: E402
 from sbl_engine.experiments.presets import preset  # noqa: E402
-from sbl_engine.experiments.run import ROBOT_PLANNER, environment_for, run_learning  # noqa: E402
+from sbl_engine.experiments.run import environment_for, run_learning  # noqa: E402
 from sbl_engine.experiments.sweep import process_executor  # noqa: E402
-from sbl_engine.learner.branching import Branching  # noqa: E402
-from sbl_engine.planning.planner import SIZE_STEPS  # noqa: E402
 from sbl_engine.robot import load_world  # noqa: E402
+from sbl_engine.settings import Settings, load_settings  # noqa: E402
 from sbl_rules import SblError, WorldModel  # noqa: E402
 from sbl_rules.io.atomic import atomic_write  # noqa: E402
 
 WANTED = 9
-"""Runs by plan the target asks of any ten seeds."""
+"""Runs by plan of any ten seeds that the report judges enough: "9 of any 10"."""
 
 ROW = 10
 """Seeds a row of the table, and the width of the window "any 10" slides."""
 
 
 @dataclass(frozen=True, slots=True)
-class Target:
-    """What one seed's run is asked to do (the target command's arguments)."""
+class GoalRun:
+    """What one seed's run is asked to do: the goal run's arguments of ``sbl learn``, and its settings."""
 
     world: str = "box"
     preset: str = "A"
     goal_scene: str = "red-blue"
     goal_after: int = 60
     max_actions: int = 400
-    explore_by: str = EXPLORE_BY[0]
-    support: float = ROBOT_PLANNER.support
-    reasons: str = REASONS[0]
-    budget: int = ROBOT_PLANNER.budget
-    branching: bool = False
-    detour_ends_in_view: bool = False
-    size_steps: str = ROBOT_PLANNER.size_steps
-    approach: str = APPROACH[0]
-    step_check: str = STEP_CHECK[0]
+    settings: Settings = field(default_factory=Settings)
+
+    def arguments(self) -> dict[str, Any]:
+        """The arguments other than the settings, as the JSON report's ``goal_run`` records them."""
+        return {
+            "world": self.world,
+            "preset": self.preset,
+            "goal_scene": self.goal_scene,
+            "goal_after": self.goal_after,
+            "max_actions": self.max_actions,
+        }
 
 
-DEFAULT = Target()
-"""The target command's own arguments."""
+GOAL_RUN = GoalRun()
+"""The goal run's own arguments, with the default settings."""
 
 BANDS = (15.0, 25.0, 35.0)
 """The edges, in inches, of the bands of distance from the goal's pose that the report counts runs in."""
@@ -105,56 +109,53 @@ BAND_NAMES = (
 """The bands' names, nearest first; ``"n/a"`` holds the runs that ended before the goal was given."""
 
 
-def run_seed(task: tuple[Target, int]) -> dict[str, Any]:
-    """One seed of the target: the run's summary, as ``sbl learn --json`` prints it, and
+def run_seed(task: tuple[GoalRun, int]) -> dict[str, Any]:
+    """One seed of the goal run: the run's summary, as ``sbl learn --json`` prints it, and
     ``distance_at_goal``: inches from the goal scene's pose to the robot's when the goal was given
     (``None`` when the run ended before)."""
-    target, seed = task
+    goal_run, seed = task
     where: list[tuple[float, float]] = []
 
     def at_assignment(actions: int, model: Callable[[], WorldModel]) -> bool:
-        if actions == target.goal_after and not where:
+        if actions == goal_run.goal_after and not where:
             learner = model().learner
             if learner is not None and learner.environment is not None:
                 where.append((learner.environment.x, learner.environment.y))
         return False
 
     result = run_learning(
-        world=target.world,
-        preset=target.preset,
+        world=goal_run.world,
+        preset=goal_run.preset,
         seed=seed,
-        max_actions=target.max_actions,
-        goal=target.goal_scene,
-        goal_after=target.goal_after,
-        reach_by_plan=True,
+        max_actions=goal_run.max_actions,
+        goal=goal_run.goal_scene,
+        goal_after=goal_run.goal_after,
+        settings=goal_run.settings,
         checkpoint=at_assignment,
-        explore_by=target.explore_by,
-        planner=replace(ROBOT_PLANNER, support=target.support, budget=target.budget, size_steps=target.size_steps),
-        reasons=target.reasons,
-        branching=Branching() if target.branching else None,
-        detour_ends_in_view=target.detour_ends_in_view,
-        approach=target.approach,
-        step_check=target.step_check,
     )
-    if target.goal_after == 0:
-        start = environment_for(target.world, preset(target.preset), seed).pose
+    if goal_run.goal_after == 0:
+        start = environment_for(goal_run.world, preset(goal_run.preset), seed).pose
         where.append((start.x, start.y))
-    goal = load_world(target.world).goals[target.goal_scene]
+    goal = load_world(goal_run.world).goals[goal_run.goal_scene]
     distance = round(math.hypot(where[0][0] - goal.x, where[0][1] - goal.y), 1) if where else None
-    return {**result.summary(), "distance_at_goal": distance}
+    summary = result.summary()
+    if result.agent.settings.beyond.priority_learning is not None:
+        summary["creation_priority"] = creation_priority(result.agent)
+    return {**summary, "distance_at_goal": distance}
 
 
-def distance_at_assignment(task: tuple[Target, int]) -> float | None:
+def distance_at_assignment(task: tuple[GoalRun, int]) -> float | None:
     """How far from the goal scene's pose (inches) the seed's robot is when the goal is given: the run
     up to the assignment only (``None`` when the run ends before)."""
-    target, seed = task
-    return run_seed((replace(target, max_actions=min(target.goal_after, target.max_actions)), seed))["distance_at_goal"]
+    goal_run, seed = task
+    until = min(goal_run.goal_after, goal_run.max_actions)
+    return run_seed((replace(goal_run, max_actions=until), seed))["distance_at_goal"]
 
 
-def screen(target: Target, seeds: Sequence[int], inches: float, executor: Executor | None = None) -> list[int]:
+def screen(goal_run: GoalRun, seeds: Sequence[int], inches: float, executor: Executor | None = None) -> list[int]:
     """The seeds of ``seeds`` (in order) whose robot is at least ``inches`` from the goal scene's pose when
     the goal is given (:func:`distance_at_assignment`)."""
-    tasks = [(target, seed) for seed in seeds]
+    tasks = [(goal_run, seed) for seed in seeds]
     distances = map(distance_at_assignment, tasks) if executor is None else executor.map(distance_at_assignment, tasks)
     return [
         seed for seed, distance in zip(seeds, distances, strict=True) if distance is not None and distance >= inches
@@ -177,9 +178,9 @@ def by_distance(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
     return [{"band": name, "runs": runs, "by_plan": hits} for name, (runs, hits) in counts.items() if runs]
 
 
-def runs(target: Target, seeds: Sequence[int], executor: Executor | None = None) -> list[dict[str, Any]]:
+def runs(goal_run: GoalRun, seeds: Sequence[int], executor: Executor | None = None) -> list[dict[str, Any]]:
     """Every seed's summary, in the order of ``seeds`` (one line of progress a run on standard error)."""
-    tasks = [(target, seed) for seed in seeds]
+    tasks = [(goal_run, seed) for seed in seeds]
     results = map(run_seed, tasks) if executor is None else executor.map(run_seed, tasks)
     done = []
     for summary in results:
@@ -230,7 +231,7 @@ def worst_window(results: Sequence[dict[str, Any]], width: int = ROW) -> tuple[i
 
 
 def summarise(results: Sequence[dict[str, Any]]) -> dict[str, Any]:
-    """The figures of the target: runs by plan, rows, the worst row and window, and the median actions.
+    """The figures of the goal runs: runs by plan, rows, the worst row and window, and the median actions.
 
     ``met`` is whether every full row and every ten consecutive seeds have :data:`WANTED` runs by plan,
     ``None`` without a full row of ten."""
@@ -255,23 +256,28 @@ def summarise(results: Sequence[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
-def markdown(results: Sequence[dict[str, Any]], target: Target, screened: dict[str, Any] | None = None) -> str:
-    """The table of ``docs/experiments.md`` (*The end-to-end target*) and the summary below it; ``screened``
+def command(goal_run: GoalRun) -> str:
+    """The ``sbl learn`` command of ``goal_run`` in backquotes, followed by the settings that differ from the
+    defaults (a settings file holding them is ``--settings FILE``)."""
+    changes = goal_run.settings.changes()
+    text = (
+        f"`sbl learn --world {goal_run.world} --preset {goal_run.preset} --goal-scene {goal_run.goal_scene} "
+        f"--goal-after {goal_run.goal_after} --max-actions {goal_run.max_actions}"
+    )
+    if not changes:
+        return text + "`"
+    told = "; ".join(
+        f"{section}.{name} {json.dumps(value)}" for section, fields in changes.items() for name, value in fields.items()
+    )
+    return f"{text} --settings FILE` (FILE: {told})"
+
+
+def markdown(results: Sequence[dict[str, Any]], goal_run: GoalRun, screened: dict[str, Any] | None = None) -> str:
+    """The table of ``docs/experiments.md`` (*The end-to-end goal run*) and the summary below it; ``screened``
     (a report's ``screen``) says which seeds were kept, and a screened table is not judged."""
     lines = [
-        f"`sbl learn --world {target.world} --preset {target.preset} --goal-scene {target.goal_scene} "
-        f"--goal-after {target.goal_after} --max-actions {target.max_actions}"
-        + (f" --explore-by {target.explore_by}" if target.explore_by != DEFAULT.explore_by else "")
-        + (f" --support {target.support:g}" if target.support != DEFAULT.support else "")
-        + (f" --reasons {target.reasons}" if target.reasons != DEFAULT.reasons else "")
-        + (f" --budget {target.budget}" if target.budget != DEFAULT.budget else "")
-        + (" --branching" if target.branching else "")
-        + (" --detour-ends-in-view" if target.detour_ends_in_view else "")
-        + (f" --size-steps {target.size_steps}" if target.size_steps != DEFAULT.size_steps else "")
-        + (f" --approach {target.approach}" if target.approach != DEFAULT.approach else "")
-        + (f" --step-check {target.step_check}" if target.step_check != DEFAULT.step_check else "")
-        + "`: the action a plan reached the "
-        "goal at (in brackets, chance sightings before it; — not reached).",
+        command(goal_run) + ": the action a plan reached the goal at (in brackets, chance sightings before it; "
+        "— not reached).",
         "",
         "| seeds | " + " | ".join(f"+{k}" for k in range(ROW)) + " | by plan |",
         "|---" * (ROW + 2) + "|",
@@ -332,14 +338,14 @@ def seed_range(text: str) -> list[int]:
     return list(range(first, last + 1))
 
 
-def report(target: Target, seeds: Iterable[int], workers: int, at_least: float | None = None) -> dict[str, Any]:
+def report(goal_run: GoalRun, seeds: Iterable[int], workers: int, at_least: float | None = None) -> dict[str, Any]:
     """Run the seeds (in ``workers`` processes when more than one) and gather the JSON report; with
     ``at_least``, only those :func:`screen` keeps, and the report's ``screen`` says how many of how many."""
     chosen = list(seeds)
 
     def screened_runs(executor: Executor | None = None) -> tuple[list[int], list[dict[str, Any]]]:
-        kept = chosen if at_least is None else screen(target, chosen, at_least, executor)
-        return kept, runs(target, kept, executor)
+        kept = chosen if at_least is None else screen(goal_run, chosen, at_least, executor)
+        return kept, runs(goal_run, kept, executor)
 
     if workers == 1:
         kept, done = screened_runs()
@@ -347,7 +353,13 @@ def report(target: Target, seeds: Iterable[int], workers: int, at_least: float |
         with process_executor(workers) as pool:
             kept, done = screened_runs(pool)
     summary = summarise(done)
-    data: dict[str, Any] = {"target": asdict(target), "code_version": code_version(), "runs": done, "summary": summary}
+    data: dict[str, Any] = {
+        "goal_run": goal_run.arguments(),
+        "settings": goal_run.settings.changes(),
+        "code_version": code_version(),
+        "runs": done,
+        "summary": summary,
+    }
     if at_least is not None:
         summary["met"] = None
         data["screen"] = {"at_least": at_least, "seeds": len(chosen), "kept": len(kept)}
@@ -355,76 +367,21 @@ def report(target: Target, seeds: Iterable[int], workers: int, at_least: float |
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the target over the seeds and print the table (or the JSON report)."""
+    """Run the goal run over the seeds and print the table (or the JSON report)."""
     parser = argparse.ArgumentParser(prog=Path(__file__).name, description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=seed_range, default=seed_range("0-39"), help="N or LO-HI (default 0-39)")
     parser.add_argument("--workers", type=int, default=1, help="processes (default 1: serially, here)")
-    parser.add_argument("--world", default=DEFAULT.world)
-    parser.add_argument("--preset", default=DEFAULT.preset)
-    parser.add_argument("--goal-scene", default=DEFAULT.goal_scene)
-    parser.add_argument("--goal-after", type=int, default=DEFAULT.goal_after)
-    parser.add_argument("--max-actions", type=int, default=DEFAULT.max_actions)
+    parser.add_argument("--world", default=GOAL_RUN.world)
+    parser.add_argument("--preset", default=GOAL_RUN.preset)
+    parser.add_argument("--goal-scene", default=GOAL_RUN.goal_scene)
+    parser.add_argument("--goal-after", type=int, default=GOAL_RUN.goal_after)
+    parser.add_argument("--max-actions", type=int, default=GOAL_RUN.max_actions)
     parser.add_argument(
-        "--explore-by",
-        choices=EXPLORE_BY,
-        default=DEFAULT.explore_by,
-        help="sbl learn's --explore-by: exploration by alike effects while a goal stands (default) or by action",
-    )
-    parser.add_argument(
-        "--support",
-        type=share,
-        default=DEFAULT.support,
-        metavar="SHARE",
-        help="sbl learn's --support: the planner hopes for an abstract rule whose transition at least this share "
-        f"of the remembered instances saw (default: {DEFAULT.support:g}, every one, as the paper's planner)",
-    )
-    parser.add_argument(
-        "--reasons",
-        choices=REASONS,
-        default=DEFAULT.reasons,
-        help="sbl learn's --reasons: how splitting and refinement choose their reason (default: evidence)",
-    )
-    parser.add_argument(
-        "--budget",
-        type=positive,
-        default=DEFAULT.budget,
-        metavar="N",
-        help=f"sbl learn's --budget: the most nodes a plan search expands (default: {DEFAULT.budget})",
-    )
-    parser.add_argument(
-        "--branching",
-        action="store_true",
-        help="sbl learn's --branching: probabilistic rules where no reason separates a surprise (section VIII)",
-    )
-    parser.add_argument(
-        "--detour-ends-in-view",
-        action="store_true",
-        help="sbl learn's --detour-ends-in-view: the detour after failed plans ends at a plan found with the "
-        "goal scene's features all in view",
-    )
-    parser.add_argument(
-        "--size-steps",
-        choices=SIZE_STEPS,
-        default=DEFAULT.size_steps,
-        help="sbl learn's --size-steps: what the goal's estimate counts a size's distance in (default: "
-        f"{DEFAULT.size_steps})",
-    )
-    parser.add_argument(
-        "--approach",
-        nargs="?",
-        choices=APPROACH,
-        default=DEFAULT.approach,
-        const="any",
-        help="sbl learn's --approach: after a search that finds no plan, the first step of the way to the "
-        "forecast it estimated nearest the goal keeping the goal scene in view (in-view, the default) or any "
-        "(any, the same as --approach alone), or every exploratory action drawn (off)",
-    )
-    parser.add_argument(
-        "--step-check",
-        choices=STEP_CHECK,
-        default=DEFAULT.step_check,
-        help="sbl learn's --step-check: a plan step came out as expected when none of the prediction rules it "
-        "relied on was surprised (rules, the default), or only when its outcome matches its forecast (forecast)",
+        "--settings",
+        type=Path,
+        metavar="FILE",
+        help="sbl learn's --settings: the learner's and the planner's settings, any subset (YAML or JSON; "
+        "default: the defaults, which sbl settings prints)",
     )
     parser.add_argument("--json", action="store_true", help="print the JSON report instead of the table")
     parser.add_argument("--save", type=Path, help="also write the JSON report to FILE")
@@ -439,30 +396,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error("--workers must be at least 1, --goal-after and --max-actions not negative")
     if args.at_least is not None and not args.at_least >= 0:
         parser.error(f"--at-least must be a distance of 0 inches or more, not {args.at_least}")
-    target = Target(
-        args.world,
-        args.preset,
-        args.goal_scene,
-        args.goal_after,
-        args.max_actions,
-        args.explore_by,
-        args.support,
-        args.reasons,
-        args.budget,
-        args.branching,
-        args.detour_ends_in_view,
-        args.size_steps,
-        args.approach,
-        args.step_check,
-    )
     try:
-        data = report(target, args.seeds, args.workers, args.at_least)
+        settings = load_settings(args.settings) if args.settings is not None else Settings()
+        goal_run = GoalRun(args.world, args.preset, args.goal_scene, args.goal_after, args.max_actions, settings)
+        data = report(goal_run, args.seeds, args.workers, args.at_least)
     except SblError as error:
         parser.exit(2, f"{parser.prog}: error: {error}\n")
     text = json.dumps(data, indent=2) + "\n"
     if args.save is not None:
         atomic_write(args.save, text)
-    sys.stdout.write(text if args.json else markdown(data["runs"], target, data.get("screen")))
+    sys.stdout.write(text if args.json else markdown(data["runs"], goal_run, data.get("screen")))
     return 0
 
 

@@ -1,0 +1,3 @@
+kind: settings
+acting:
+  until: never

@@ -1,0 +1,3 @@
+kind: settings
+planner:
+  budgt: 600
