@@ -1,7 +1,10 @@
 """The planner (section VI.G): forecasts, goals, the search, and goals reached in the symbolic world."""
 
+import math
+
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 from processes import outputs_under_hash_seeds
 
 from sbl_engine.learner import (
@@ -28,8 +31,6 @@ from sbl_engine.planning import (
     forecast_appearing,
     search,
     settled,
-    supported,
-    transition_support,
 )
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, ModelError, Not, Observation, Or, Prediction, Rule, WorldModel
@@ -174,36 +175,6 @@ def test_an_abstract_rule_supplies_a_transition_the_pairs_hide():
     assert find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=PlannerSettings(abstract=False)) is None
 
 
-def test_an_abstract_rule_is_hoped_for_only_where_the_remembered_instances_saw_its_transition():
-    rule_1, rule_3, rule_5 = floor_pair()
-    goal = GoalScene(FULL)
-    stayed = (NEAR, "F", Observation({"RedWall": (7000, 160, 70), "WhiteFloor": (2900, 160, 200)}, {"Range": 12}))
-    vanished = (NEAR, "F", FULL)
-    elsewhere = (FULL, "B", NEAR)
-    hoping = PlannerSettings(support=0.5)
-    assert transition_support(rule_5, [(b, a) for b, _, a in (stayed, stayed, vanished)]) == (1, 3)
-    assert find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=hoping, experience=[stayed] * 2) is None
-    for experience in ([stayed, vanished], [vanished], [elsewhere], []):
-        plan = find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), settings=hoping, experience=experience)
-        assert plan is not None and plan.steps[0].rules == ("1", "5")
-    paper = find_plan([rule_1, rule_3, rule_5], NEAR, goal, ("F",), experience=[stayed] * 2)
-    assert paper is not None and paper.steps[0].rules == ("1", "5")
-    with pytest.raises(ValueError, match="support"):
-        PlannerSettings(support=1.5)
-
-
-@given(observations(), observations(), observations(), observations())
-@settings(max_examples=60, deadline=None)
-def test_support_asks_less_of_a_hope_as_its_least_share_falls(first, second, third, fourth):
-    _, _, rule_5 = floor_pair()
-    instances = [(first, second), (second, third), (third, fourth), (fourth, first)]
-    happened, held = transition_support(rule_5, instances)
-    assert 0 <= happened <= held <= len(instances)
-    verdicts = [supported(rule_5, instances, least) for least in (1.0, 0.75, 0.5, 0.25, 0.0)]
-    assert verdicts == sorted(verdicts) and verdicts[-1]
-    assert verdicts[0] == (happened == held)
-
-
 def test_a_goal_already_reached_needs_no_step():
     assert find_plan([grow()], FAR, GoalScene(FAR), ("F",)).steps == ()
 
@@ -317,6 +288,12 @@ def test_goals_from_observations_and_clauses():
 
 def _wall(size, x=160):
     return Observation({"RedWall": (size, x, 70)})
+
+
+@given(st.integers(min_value=0, max_value=100_000), st.integers(min_value=0, max_value=100_000))
+def test_a_size_is_estimated_in_steps_of_25_percent(size, wanted):
+    term = GoalScene(_wall(wanted)).estimate(_wall(size))
+    assert math.isclose(term, abs(math.log((size + 1) / (wanted + 1))) / math.log(1.25))
 
 
 def test_a_wall_farther_from_its_size_in_the_scene_is_estimated_farther_without_bound():

@@ -17,11 +17,8 @@ from .planner import (
     find_plan,
     search,
     settled,
-    supported,
-    transition_support,
 )
 from .prediction import Forecaster, alternatives, chosen_predictions, forecast, forecast_appearing
-from .progress import SizeSteps
 
 __all__ = [
     "Forecaster",
@@ -34,7 +31,6 @@ __all__ = [
     "RuleIndex",
     "SceneMatcher",
     "SearchResult",
-    "SizeSteps",
     "ToleranceMatcher",
     "Transition",
     "alternatives",
@@ -46,6 +42,4 @@ __all__ = [
     "goal_reached",
     "search",
     "settled",
-    "supported",
-    "transition_support",
 ]

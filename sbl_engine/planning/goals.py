@@ -30,14 +30,20 @@ from sbl_engine.semantics import condition_holds, holds
 from sbl_rules import And, Atom, Clause, Constant, ModelError, Observation, Or
 from sbl_rules.walkers import nnf
 
-from .progress import FIXED_STEPS, SizeSteps
-
 __all__ = ["Goal", "GoalCondition", "GoalScene", "SceneMatcher", "ToleranceMatcher", "as_goal", "goal_reached"]
 
 SceneMatcher = Callable[[Observation, Observation], bool]
 """Decides whether an observation (first) counts as a goal scene (second)."""
 
 _POSITION_STEP = 80.0
+
+_SIZE_STEP = math.log(1.25)
+"""The step a goal scene's estimate counts a size's distance in: a ratio of 25 %."""
+
+
+def _size_term(size: float, wanted: float) -> float:
+    """How many steps of 25 % ``size`` is from ``wanted``, without bound."""
+    return abs(math.log((size + 1) / (wanted + 1))) / _SIZE_STEP
 
 
 @dataclass(frozen=True, slots=True)
@@ -81,12 +87,9 @@ class GoalScene:
         """Whether ``observation`` counts as the scene by ``matcher``."""
         return matcher(observation, self.scene)
 
-    def estimate(
-        self, observation: Observation, last_seen: Observation | None = None, steps: SizeSteps | None = None
-    ) -> float:
+    def estimate(self, observation: Observation, last_seen: Observation | None = None) -> float:
         """A guess of the actions still needed: one per feature present in one and not the
-        other, plus each size's ratio in steps of 25 % (or, given ``steps``, in the steps the remembered
-        instances saw: :mod:`.progress`) and each centroid's offset in 80 pixels
+        other, plus each size's ratio in steps of 25 % and each centroid's offset in 80 pixels
         (at most 2: two turns bring a feature from any place in the image to any other).
 
         A size's term has no bound: a wall ten times too small is farther from the scene than a wall
@@ -99,19 +102,18 @@ class GoalScene:
         (*A wall turned away from is as far as it was*). The terms are added in name order: a sum in
         set order would differ in its last bits from one process to another (string hashing is
         salted), and so would the search's ties."""
-        sizes = FIXED_STEPS if steps is None else steps
         total = 0.0
         for name in sorted(observation.features.keys() | self.scene.features.keys()):
             seen, wanted = observation.feature(name), self.scene.feature(name)
             if seen is None and wanted is not None and last_seen is not None:
                 seen_before = last_seen.feature(name)
                 if seen_before is not None:
-                    total += 1.0 + sizes.term(name, seen_before.size, wanted.size)
+                    total += 1.0 + _size_term(seen_before.size, wanted.size)
                     continue
             if seen is None or wanted is None:
                 total += 1.0
                 continue
-            total += sizes.term(name, seen.size, wanted.size)
+            total += _size_term(seen.size, wanted.size)
             total += min(2.0, (abs(seen.x - wanted.x) + abs(seen.y - wanted.y)) / _POSITION_STEP)
         return total
 
@@ -130,11 +132,9 @@ class GoalCondition:
         """Whether the clause holds on ``observation``."""
         return holds(self.clause, observation)
 
-    def estimate(
-        self, observation: Observation, last_seen: Observation | None = None, steps: SizeSteps | None = None
-    ) -> float:
+    def estimate(self, observation: Observation, last_seen: Observation | None = None) -> float:
         """The number of atoms still false (an AND adds its parts, an OR takes its best); ``last_seen``
-        and ``steps`` are not needed (a clause has no sizes)."""
+        is not needed (a clause has no sizes)."""
         return _unmet(nnf(self.clause), observation)
 
 

@@ -25,13 +25,6 @@ forecast: its truth lies near what they say, not anywhere. Each guessed
 feature counted on costs ``uncertainty_cost``, so a plan that knows is
 preferred to one that hopes; the agent replans when it sees the outcome.
 
-Given the learner's remembered instances and a ``support`` above 0 (0 by default,
-the paper's planner), the search hopes for an abstract rule only where they saw
-its transition come true often enough: on at least that share of the instances
-of its action on which its conditions held (:func:`supported`; measured on the
-robot and not made its default, ``docs/algorithm.md``, *Hopes the robot's memory
-supports*).
-
 With success rates on, a step also pays ``reliability_cost`` times
 the doubt of the rules it relies on (``1 - reliability``), so that of two
 plans of one length the one on rules that held more often comes first.
@@ -60,18 +53,16 @@ from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
 
-from sbl_engine.semantics import holds, holds_on_pair
+from sbl_engine.semantics import holds_on_pair
 from sbl_rules import Observation, Rule
 from sbl_rules.learning import PlanStep
 
 from .goals import Goal, GoalScene, SceneMatcher, ToleranceMatcher
 from .magnitudes import NearestInstances
 from .prediction import MAX_COMBINATIONS, Forecaster, Instance, own_instance
-from .progress import SizeSteps
 
 __all__ = [
     "DEFAULT_SETTINGS",
-    "SIZE_STEPS",
     "Plan",
     "PlanStep",
     "PlannerSettings",
@@ -81,8 +72,6 @@ __all__ = [
     "find_plan",
     "search",
     "settled",
-    "supported",
-    "transition_support",
 ]
 
 
@@ -125,13 +114,6 @@ class PlannerSettings:
             true together (the preferred first: each rule's way that held on its last success);
             1 forecasts each action as its rules last came true, and the search does not choose
             among their disjunctions (the robot's planner, ``docs/algorithm.md``, *Disjunctions*).
-        support: the least share of the remembered instances in which an abstract rule's conditions
-            held for its action that must have seen its transition happen, for the search to hope
-            for it (:func:`supported`; an abstract rule whose conditions held on none is hoped for);
-            0 (default) hopes for every abstract rule that matches, as the paper's planner.
-        size_steps: what a goal scene's estimate counts a size's distance in: ``"fixed"`` (default),
-            steps of 25 %; ``"learned"``, the steps the remembered instances saw one action make at
-            about that size, when the search is given the learner's experience (:mod:`.progress`).
     """
 
     budget: int = 600
@@ -141,25 +123,16 @@ class PlannerSettings:
     magnitudes: str = "last"
     reliability_cost: float = 0.0
     combinations: int = MAX_COMBINATIONS
-    support: float = 0.0
-    size_steps: str = "fixed"
 
     def __post_init__(self) -> None:
-        if not 0.0 <= self.support <= 1.0:
-            raise ValueError(f"support must be between 0 and 1, not {self.support}")
         if self.combinations < 1:
             raise ValueError(f"combinations must be at least 1, not {self.combinations}")
         if self.magnitudes not in MAGNITUDES:
             raise ValueError(f"unknown magnitudes {self.magnitudes!r}: expected one of {list(MAGNITUDES)}")
-        if self.size_steps not in SIZE_STEPS:
-            raise ValueError(f"unknown size steps {self.size_steps!r}: expected one of {list(SIZE_STEPS)}")
 
 
 MAGNITUDES = ("last", "nearest", "feature")
 """Where the planner's forecasts take their magnitudes from (:attr:`PlannerSettings.magnitudes`)."""
-
-SIZE_STEPS = ("fixed", "learned")
-"""What a goal scene's estimate counts a size's distance in (:attr:`PlannerSettings.size_steps`)."""
 
 DEFAULT_SETTINGS = PlannerSettings()
 """The default bounds of the search."""
@@ -241,53 +214,6 @@ def settled(observation: Observation, uncertain: Iterable[str], reference: Obser
     return Observation.from_checked({**observation.features, **replaced}, observation.sensors)
 
 
-def transition_support(rule: Rule, instances: Iterable[tuple[Observation, Observation]]) -> tuple[int, int]:
-    """Of the instances (before, after) of ``rule``'s action given, on how many its transition happened
-    (its predictions held on the pair), and on how many its conditions held before."""
-    happened = held = 0
-    for before, after in instances:
-        if holds(rule.conditions, before):
-            held += 1
-            happened += holds_on_pair(rule.predictions, before, after)
-    return happened, held
-
-
-def supported(rule: Rule, instances: Iterable[tuple[Observation, Observation]], least: float) -> bool:
-    """Whether the search may hope for the abstract ``rule``: its transition happened on at least the share
-    ``least`` of the ``instances`` of its action on which its conditions held, or they held on none.
-
-    Abstract rules are never validated (section VI.G: "only required for planning"); the instances the
-    learner remembers are the only evidence of how often the transition comes true where the rule says
-    it may (``docs/algorithm.md``, *Hopes the robot's memory supports*).
-    """
-    happened, held = transition_support(rule, instances)
-    return held == 0 or happened >= least * held
-
-
-class _Hopes:
-    """Which abstract rules a search may hope for, each judged once against the remembered instances."""
-
-    def __init__(self, experience: Iterable[tuple[Observation, str, Observation]], least: float) -> None:
-        self._least = least
-        self._by_action: dict[str, list[tuple[Observation, Observation]]] = {}
-        if least > 0.0:
-            for before, action, after in experience:
-                self._by_action.setdefault(action, []).append((before, after))
-        self._judged: dict[str, bool] = {}
-
-    def __call__(self, rules: list[Rule]) -> list[Rule]:
-        if self._least <= 0.0:
-            return rules
-        return [rule for rule in rules if self._hoped(rule)]
-
-    def _hoped(self, rule: Rule) -> bool:
-        found = self._judged.get(rule.id)
-        if found is None:
-            found = supported(rule, self._by_action.get(rule.action, ()), self._least)
-            self._judged[rule.id] = found
-        return found
-
-
 _Key = tuple[Observation, frozenset[str], frozenset[str]]
 """A search node: the predicted observation, its uncertain names, and those of them whose
 attributes are guessed because the feature appeared along the path (a subset)."""
@@ -304,7 +230,6 @@ def _successors(
     abstract: bool,
     avoid: Collection[Transition],
     seen: frozenset[str],
-    hopes: _Hopes,
 ) -> list[tuple[PlanStep, _Key]]:
     """The steps from ``key``; ``seen`` names the features in view at the start, never guessed."""
     node, uncertain, guessed = key
@@ -313,7 +238,7 @@ def _successors(
     steps: list[tuple[PlanStep, _Key]] = []
     for action in actions:
         concrete = index.select(action, view)
-        transitions = hopes(index.select(action, view, abstract=True)) if abstract else []
+        transitions = index.select(action, view, abstract=True) if abstract else []
         found: set[_Key] = {key}
         for rules, expected, doubtful in forecaster.outcomes(node, concrete, transitions, action):
             ids = tuple(rule.id for rule in rules)
@@ -329,12 +254,10 @@ def _successors(
 
 class _Target:
     """The goal as the search sees it: reached optimistically, at a price, when uncertain features count;
-    estimated with the features out of view as they were at ``start``, sizes in ``steps`` when given."""
+    estimated with the features out of view as they were at ``start``."""
 
-    def __init__(
-        self, goal: Goal, matcher: SceneMatcher, cost: float, start: Observation, steps: SizeSteps | None = None
-    ) -> None:
-        self.goal, self.matcher, self.cost, self.start, self.steps = goal, matcher, cost, start, steps
+    def __init__(self, goal: Goal, matcher: SceneMatcher, cost: float, start: Observation) -> None:
+        self.goal, self.matcher, self.cost, self.start = goal, matcher, cost, start
         self.scene = goal.scene if isinstance(goal, GoalScene) else None
         self._judged: dict[tuple[Observation, frozenset[str]], tuple[bool, float]] = {}
 
@@ -352,7 +275,7 @@ class _Target:
             if self.goal.reached(seen, self.matcher):
                 judged = (True, self.cost * len(counted))
             else:
-                judged = (False, self.goal.estimate(seen, self.start, self.steps))
+                judged = (False, self.goal.estimate(seen, self.start))
             self._judged[(node, counted)] = judged
         return judged
 
@@ -372,16 +295,11 @@ def search(
 
     ``avoid`` lists transitions known to fail: a step whose rules are those ids
     is not taken from that observation. ``experience`` (before, action, after)
-    gives the magnitudes when ``settings.magnitudes`` is ``"nearest"`` or ``"feature"``, and judges the
-    abstract rules when ``settings.support`` is above 0.
+    gives the magnitudes when ``settings.magnitudes`` is ``"nearest"`` or ``"feature"``.
     """
     index = _index(rules)
     experience = tuple(experience)
-    hopes = _Hopes(experience, settings.support)
-    steps = SizeSteps(experience) if settings.size_steps == "learned" and experience else None
-    target = _Target(
-        goal, matcher if matcher is not None else ToleranceMatcher(), settings.uncertainty_cost, start, steps
-    )
+    target = _Target(goal, matcher if matcher is not None else ToleranceMatcher(), settings.uncertainty_cost, start)
     if goal.reached(start, target.matcher):
         return SearchResult(Plan(()), 0)
     nearest = NearestInstances(experience) if settings.magnitudes != "last" else None
@@ -410,7 +328,7 @@ def search(
         if cost >= settings.max_length:
             continue
         expanded += 1
-        for step, reached in _successors(index, key, actions, forecaster, settings.abstract, avoid, in_view, hopes):
+        for step, reached in _successors(index, key, actions, forecaster, settings.abstract, avoid, in_view):
             known = best.get(reached, settings.max_length + 1)
             extra = doubt[key] + settings.reliability_cost * _doubt(index, step) if settings.reliability_cost else 0.0
             if known < cost + 1 or (known == cost + 1 and (not settings.reliability_cost or doubt[reached] <= extra)):
