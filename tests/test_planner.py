@@ -1,7 +1,10 @@
 """The planner (section VI.G): forecasts, goals, the search, and goals reached in the symbolic world."""
 
+import math
+
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 from processes import outputs_under_hash_seeds
 
 from sbl_engine.learner import (
@@ -295,6 +298,12 @@ def test_goals_from_observations_and_clauses():
 
 def _wall(size, x=160):
     return Observation({"RedWall": (size, x, 70)})
+
+
+@given(st.integers(min_value=0, max_value=100_000), st.integers(min_value=0, max_value=100_000))
+def test_a_size_is_estimated_in_steps_of_25_percent(size, wanted):
+    term = GoalScene(_wall(wanted)).estimate(_wall(size))
+    assert math.isclose(term, abs(math.log((size + 1) / (wanted + 1))) / math.log(1.25))
 
 
 def test_a_wall_farther_from_its_size_in_the_scene_is_estimated_farther_without_bound():
