@@ -27,23 +27,18 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from sbl_rules import Observation
 from sbl_rules.learning import EnvironmentState, GeneratorState, RememberedFeature
 
 from .errors import RobotError
 from .geometry import Pose
-from .goals import sees_goal
+from .goals import goal_pose, perceive_goal, sees_goal
 from .gym_env import BoxWorldEnv
-from .perceptor import Perceptor, Prototype, colour_alias
+from .perceptor import RANGE_SENSOR, Perceptor, Prototype, colour_alias, perceive_frame
 from .simulator import SimulatorState
 from .worldfile import WorldFile
 
 __all__ = ["RANGE_SENSOR", "RobotEnvironment", "generator_state", "numpy_state"]
-
-RANGE_SENSOR = "Range"
-"""The name of the range reading among an observation's sensors."""
 
 
 class RobotEnvironment:
@@ -87,7 +82,7 @@ class RobotEnvironment:
         """What the robot perceives now; the same observation until the next action."""
         if self._observation is None:
             frame = self.env.last_observation
-            self._observation = self._perceive(frame["image"], self.env.last_reading)
+            self._observation = perceive_frame(self.perceptor, frame["image"], self.env.last_reading)
         return self._observation
 
     def perform(self, action: str) -> None:
@@ -149,12 +144,7 @@ class RobotEnvironment:
         Raises:
             RobotError: the world has no such goal.
         """
-        try:
-            spec = self.world.goals[name]
-        except KeyError:
-            known = ", ".join(self.goal_names) or "none"
-            raise RobotError(f"world {self.world.name}: no goal scene {name!r} (known: {known})") from None
-        return Pose(spec.x, spec.y, spec.heading)
+        return goal_pose(self.world, name)
 
     def goal_observation(self, name: str) -> Observation:
         """The goal scene ``name``: what the robot perceives at its pose, without noise.
@@ -165,11 +155,7 @@ class RobotEnvironment:
         observation.
         """
         if name not in self._goals:
-            pose = self.goal_pose(name)
-            sim = self.env.simulator
-            self._goals[name] = self._perceive(
-                sim.camera_image(pose, noisy=False), sim.range_reading(pose, noisy=False)
-            )
+            self._goals[name] = perceive_goal(self.env.simulator, self.perceptor, self.goal_pose(name))
         return self._goals[name]
 
     def sees_goal(self, name: str, observation: Observation | None = None) -> bool:
@@ -236,9 +222,6 @@ class RobotEnvironment:
         self.perceptor.restore(tuple(Prototype(f.name, f.colour, f.rgb, colour_alias(f.rgb)) for f in features))
         self._observation = None
         self._goals.clear()
-
-    def _perceive(self, image: np.ndarray, reading: int) -> Observation:
-        return self.perceptor.perceive(image, {RANGE_SENSOR: reading})
 
 
 def generator_state(state: Mapping[str, Any]) -> GeneratorState:

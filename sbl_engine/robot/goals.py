@@ -9,6 +9,13 @@ camera will see the goal scene"). The current observation *sees* a goal when
   and its centroid within ``position`` pixels of the goal's, in x and in y;
 * each scalar sensor of the goal reads within ``sensor`` counts of the goal's reading.
 
+The scene itself is perceived by :func:`perceive_goal`, noise-free at the
+pose :func:`goal_pose` looks up, through the perceptor that perceives the
+current observations, so that both name the same colours alike. The SBL
+robot (:meth:`~sbl_engine.robot.adapter.RobotEnvironment.goal_observation`)
+and the Gymnasium environment's goal mode
+(:class:`~sbl_engine.robot.gym_env.BoxWorldEnv`) both go through these.
+
 The tolerances trade the size of the region that sees a goal against the
 chance that a random pose does. With ``box``'s (70 %, 48 px, 20 counts, i.e.
 2 inches), every heading within 15 degrees of a corner goal's still sees it,
@@ -30,9 +37,13 @@ from __future__ import annotations
 
 from sbl_rules import Observation
 
-from .worldfile import GoalTolerance
+from .errors import RobotError
+from .geometry import Pose
+from .perceptor import Perceptor, perceive_frame
+from .simulator import Simulator
+from .worldfile import GoalTolerance, WorldFile
 
-__all__ = ["GoalTolerance", "sees_goal"]
+__all__ = ["GoalTolerance", "goal_pose", "perceive_goal", "sees_goal"]
 
 
 def sees_goal(current: Observation, goal: Observation, tolerance: GoalTolerance) -> bool:
@@ -50,3 +61,28 @@ def sees_goal(current: Observation, goal: Observation, tolerance: GoalTolerance)
         if seen_reading is None or abs(seen_reading - reading) > tolerance.sensor:
             return False
     return True
+
+
+def goal_pose(world: WorldFile, name: str) -> Pose:
+    """The pose of ``world``'s goal scene ``name``.
+
+    Raises:
+        RobotError: the world has no such goal; the message names the ones it has.
+    """
+    try:
+        spec = world.goals[name]
+    except KeyError:
+        known = ", ".join(world.goals) or "none"
+        raise RobotError(f"world {world.name}: no goal scene {name!r} (known: {known})") from None
+    return Pose(spec.x, spec.y, spec.heading)
+
+
+def perceive_goal(simulator: Simulator, perceptor: Perceptor, pose: Pose) -> Observation:
+    """The goal scene at ``pose``: the clean image and range reading there, perceived through ``perceptor``.
+
+    Nothing is drawn from the simulator's random streams, so perceiving a
+    goal never changes what the robot goes on to see; the perceptor may
+    learn labels from an unfamiliar scene.
+    """
+    image = simulator.camera_image(pose, noisy=False)
+    return perceive_frame(perceptor, image, simulator.range_reading(pose, noisy=False))

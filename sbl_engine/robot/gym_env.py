@@ -2,16 +2,44 @@
 
 Observations are a dict of the camera image (``uint8``, height x width x 3,
 RGB) and the range reading (inches, one ``float32``); actions are the indices
-of the world's action set. There is no reward and no end: Surprise-Based
-Learning is driven by prediction failures, not by reward, so ``reward`` is 0
-and an episode ends only when a wrapper (a time limit, a goal) says so.
-``reset(seed=...)`` reseeds every random stream and places the robot at the
-world's start pose (random in ``box``), or at ``options["pose"]``: an
-``(x, y, heading)`` or ``"random"``.
+of the world's action set. ``reset(seed=...)`` reseeds every random stream and
+places the robot at the world's start pose (random in ``box``), or at
+``options["pose"]``: an ``(x, y, heading)`` or ``"random"``.
+
+The environment has two modes:
+
+* **Goal-free** (the default): ``reward`` is always 0 and no episode ever ends
+  unless a wrapper (a time limit) says so. Surprise-Based Learning is driven by
+  prediction failures, not by reward, and its robot
+  (:class:`~sbl_engine.robot.adapter.RobotEnvironment`) uses the environment
+  this way.
+* **Goal** (``goal_scene=`` one of the world's goal scenes, e.g. ``"red-blue"``):
+  the task the experiments of Table 2 measure, rewarded so that reinforcement
+  learning baselines can run on it. A step whose observation sees the goal
+  scene gives reward 1 and ends the episode (``terminated``); every other
+  step gives 0. ``info["is_success"]`` says on every step whether it ended
+  that way, as stable-baselines3's ``Monitor`` and ``EvalCallback`` read it.
+  "Sees the goal scene" is the learner's own test,
+  :func:`~sbl_engine.robot.goals.sees_goal`, on the features the project's
+  :class:`~sbl_engine.robot.perceptor.Perceptor` perceives, against the scene
+  perceived noise-free at its pose (:func:`~sbl_engine.robot.goals.perceive_goal`).
+  The perceptor starts afresh at every reset and perceives the start frame,
+  then the goal scene, as the SBL robot does when given the goal at its start;
+  so an episode's rewards depend on its seed, options and actions alone, never
+  on the episodes before it. Judging draws nothing from the random streams:
+  the observations are those of the goal-free environment. A start that
+  already sees the scene does not end at ``reset``; the first step that sees
+  it does.
 
 Gymnasium 1.x no longer loads environment plugins from package entry points,
 so importing :mod:`sbl_engine.robot` registers the environment; without that
 import, name the module in the id: ``gymnasium.make("sbl_engine.robot:sbl/BoxWorld-v0")``.
+
+>>> env = BoxWorldEnv(goal_scene="red-blue")
+>>> _ = env.reset(seed=0, options={"pose": (37.0, 37.0, 75.0)})
+>>> _, reward, terminated, truncated, info = env.step(env.labels.index("RIGHT"))
+>>> reward, terminated, truncated, info["is_success"]
+(1.0, True, False, True)
 """
 
 from __future__ import annotations
@@ -23,7 +51,11 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
+from sbl_rules import Observation
+
 from .geometry import Pose
+from .goals import goal_pose, perceive_goal, sees_goal
+from .perceptor import Perceptor, perceive_frame
 from .simulator import Simulator
 from .worldfile import WorldFile, load_world
 
@@ -42,16 +74,31 @@ class BoxWorldEnv(gymnasium.Env[ObsType, np.int64]):
         world: a world name (``"box"``), a world file path, or a loaded :class:`WorldFile`.
         action_set: which action set the robot is given (the world's default when ``None``).
         render_mode: ``"rgb_array"`` or ``None``.
+        goal_scene: the name of one of the world's goal scenes to reward and end on (see the module
+            docstring); ``None`` for the goal-free environment.
+
+    Raises:
+        RobotError: (a ``ValueError``) the world has no goal scene ``goal_scene``; the message names its scenes.
     """
 
     metadata: dict[str, Any] = {"render_modes": ["rgb_array"], "render_fps": 4}  # noqa: RUF012 (Gymnasium API)
 
     def __init__(
-        self, world: str | Path | WorldFile = "box", action_set: str | None = None, render_mode: str | None = None
+        self,
+        world: str | Path | WorldFile = "box",
+        action_set: str | None = None,
+        render_mode: str | None = None,
+        *,
+        goal_scene: str | None = None,
     ) -> None:
         self.world = world if isinstance(world, WorldFile) else load_world(world)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']}, not {render_mode!r}")
+        self.goal_scene = goal_scene
+        """The goal scene rewarded and ended on, or ``None`` in the goal-free mode."""
+        self._goal_pose = None if goal_scene is None else goal_pose(self.world, goal_scene)
+        self._perceptor = Perceptor(self.world.perceptor)
+        self._goal: Observation | None = None
         self.render_mode = render_mode
         self.simulator = Simulator(self.world, action_set, seed=None)
         """The shared simulator core (physics, camera, range sensor)."""
@@ -99,7 +146,10 @@ class BoxWorldEnv(gymnasium.Env[ObsType, np.int64]):
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[ObsType, dict[str, Any]]:
-        """Reseed (when ``seed`` is given) and place the robot at its start, or at ``options["pose"]``."""
+        """Reseed (when ``seed`` is given) and place the robot at its start, or at ``options["pose"]``.
+
+        With a goal scene, the perceptor forgets every label and perceives the start frame, then the scene.
+        """
         super().reset(seed=seed)
         self.simulator.seed(int(self.np_random.integers(2**63)))
         pose = (options or {}).get("pose")
@@ -108,14 +158,34 @@ class BoxWorldEnv(gymnasium.Env[ObsType, np.int64]):
         elif isinstance(pose, str) and pose == "random":
             pose = self.simulator.random_pose()
         self.simulator.place(Pose(*pose))
-        return self._observe(), self._info()
+        observation = self._observe()
+        if self._goal_pose is not None:
+            self._perceptor.restore(())
+            self._perceive(observation)
+            self._goal = perceive_goal(self.simulator, self._perceptor, self._goal_pose)
+        return observation, self._info()
 
     def step(self, action: Any) -> tuple[ObsType, float, bool, bool, dict[str, Any]]:
-        """Run the motor command of action index ``action`` and observe."""
+        """Run the motor command of action index ``action`` and observe; with a goal scene, judge the new frame.
+
+        Raises:
+            ValueError: ``action`` is not an action index.
+            gymnasium.error.ResetNeeded: a goal scene is given and the environment was never reset.
+        """
         if not self.action_space.contains(action):
             raise ValueError(f"action must be an index below {self.action_space.n}, not {action!r}")
+        if self._goal_pose is not None and self._goal is None:
+            raise gymnasium.error.ResetNeeded("call reset() before step() when there is a goal scene to see")
         self.simulator.perform(int(action))
-        return self._observe(), 0.0, False, False, self._info()
+        observation = self._observe()
+        if self._goal is None:
+            return observation, 0.0, False, False, self._info()
+        seen = sees_goal(self._perceive(observation), self._goal, self.world.goal_tolerance)
+        return observation, 1.0 if seen else 0.0, seen, False, {**self._info(), "is_success": seen}
+
+    def _perceive(self, observation: ObsType) -> Observation:
+        """The latest frame, ``observation``, as the goal mode's perceptor perceives it."""
+        return perceive_frame(self._perceptor, observation["image"], self._reading)
 
     def render(self) -> np.ndarray | None:  # type: ignore[override]
         """The top-down view beside the camera image, when ``render_mode`` is ``"rgb_array"``."""

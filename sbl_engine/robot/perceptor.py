@@ -31,10 +31,13 @@ from sbl_rules import FeatureState, Observation
 
 from .worldfile import PerceptorSettings
 
-__all__ = ["FEATURE_PREFIX", "Perceptor", "Prototype", "Segmentation", "colour_alias"]
+__all__ = ["FEATURE_PREFIX", "RANGE_SENSOR", "Perceptor", "Prototype", "Segmentation", "colour_alias", "perceive_frame"]
 
 FEATURE_PREFIX = "OBJ"
 """Features are named this prefix and their number in order of first sight."""
+
+RANGE_SENSOR = "Range"
+"""The name of the range reading among an observation's sensors."""
 
 _NAMED_COLOURS: dict[str, tuple[int, int, int]] = {
     "red": (200, 30, 30),
@@ -198,3 +201,12 @@ class Perceptor:
                 _quantise(sum_y[index] / pixels, settings.position_quantum),
             )
         return features
+
+
+def perceive_frame(perceptor: Perceptor, image: np.ndarray, reading: int) -> Observation:
+    """What the robot perceives of one camera ``image`` and range ``reading`` (counts), as the learner sees it.
+
+    The image's features through ``perceptor`` (which may learn new labels)
+    and the reading as the sensor :data:`RANGE_SENSOR`.
+    """
+    return perceptor.perceive(image, {RANGE_SENSOR: reading})
