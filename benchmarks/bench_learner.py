@@ -4,7 +4,7 @@ A thin front end over :mod:`sbl_engine.benchmarking` (``sbl bench`` runs the
 whole suite): the engine time of one learning cycle, indexed rule selection
 against a naive scan (as a ratio), and planning time to goal scenes, on the
 symbolic box world with large models learned in renamed rooms
-(:mod:`sbl_engine.benchmarking.rooms`). Targets: under 0.5 ms per cycle at
+(:mod:`sbl_engine.benchmarking.rooms`). The limits: under 0.5 ms per cycle at
 50 rules, planning under 100 ms at 1,000 rules.
 
 Usage::

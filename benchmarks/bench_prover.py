@@ -3,7 +3,7 @@
 A thin front end over :mod:`sbl_engine.benchmarking.prover` (``sbl bench``
 runs the whole suite). Both figures are set beside building the same z3
 formulas alone, so the ratio shows what solving, confirming and bookkeeping
-add. Target: a split-identity proof with up to 10 atoms in under 5 ms.
+add. The limit: a split-identity proof with up to 10 atoms in under 5 ms.
 
 Run: ``python benchmarks/bench_prover.py [--quick] [--json]``.
 """
@@ -43,7 +43,7 @@ def main() -> None:
         print(json.dumps(figures, indent=2))
         return
     print("split identity, 10 atoms (median of the proofs):")
-    print(f"  proof           {split['proof_ms']:8.3f} ms   (target < 5 ms)")
+    print(f"  proof           {split['proof_ms']:8.3f} ms   (limit < 5 ms)")
     print(f"  z3 formula only {split['formula_ms']:8.3f} ms   ratio {split['proof_over_formula']:.1f}")
     print(f"check_model, {model['rules']} rules ({model['pairs']} pairs, {model['abstract']} abstract):")
     print(f"  check           {model['check_s']:8.3f} s")

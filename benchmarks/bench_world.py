@@ -3,8 +3,8 @@
 A thin front end over :mod:`sbl_engine.benchmarking.world` (``sbl bench``
 runs the whole suite). The robot takes a seeded random walk pinned to one
 CPU where the OS allows it, with one OpenCV and one BLAS thread; each
-stage's mean milliseconds per frame is reported with its share, against the
-target: under 30 ms for render plus perception at the camera's resolution
+stage's mean milliseconds per frame is reported with its share, against a
+budget of 30 ms for render plus perception at the camera's resolution
 (320x240 in ``box``). ``--learning`` adds whole learning cycles per action
 at the demo's settings, against the paper's 13 s for 46 actions.
 
@@ -30,12 +30,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from sbl_engine.benchmarking import measure_frames, measure_learning, one_core  # noqa: E402
 from sbl_engine.benchmarking.world import STAGES  # noqa: E402
 
-TARGET_MS = 30.0
+BUDGET_MS = 30.0
 """The budget for render plus perception of one frame, milliseconds."""
 
 
 def report(world_name: str, frames: int, seed: int) -> dict[str, Any]:
-    """The measurement as plain data: each stage's ms per frame and share, and the target."""
+    """The measurement as plain data: each stage's ms per frame and share, and the budget."""
     with one_core() as cpu:
         costs = measure_frames(world_name, frames, seed)
     total = costs["frame_ms"]
@@ -49,8 +49,8 @@ def report(world_name: str, frames: int, seed: int) -> dict[str, Any]:
         "stages": {stage: {"ms": costs[f"{stage}_ms"], "share": costs[f"{stage}_ms"] / total} for stage in STAGES},
         "total_ms": total,
         "render_plus_perception_ms": sensing,
-        "target_ms": TARGET_MS,
-        "meets_target": sensing < TARGET_MS,
+        "budget_ms": BUDGET_MS,
+        "within_budget": sensing < BUDGET_MS,
     }
 
 
@@ -77,9 +77,9 @@ def main() -> None:
     for stage, cost in result["stages"].items():
         print(f"  {stage:<11} {cost['ms']:7.2f} ms/frame  {cost['share']:6.1%}")
     print(f"  {'total':<11} {result['total_ms']:7.2f} ms/frame")
-    verdict = "meets" if result["meets_target"] else "MISSES"
+    verdict = "within" if result["within_budget"] else "OVER"
     sensing = result["render_plus_perception_ms"]
-    print(f"  render + perception {sensing:.2f} ms/frame ({verdict} the {TARGET_MS:.0f} ms target)")
+    print(f"  render + perception {sensing:.2f} ms/frame ({verdict} the {BUDGET_MS:.0f} ms budget)")
     learning = result.get("learning")
     if learning is not None:
         print(

@@ -19,7 +19,7 @@ The floor is a tabular predictor: for each exact (observation, action) of the
 first half of the life it memorises each visual feature's most frequent
 qualitative outcome, and is scored on the second half: an action it knows is
 surprised when some feature's outcome is not the memorised one, an action it
-has never seen predicts nothing. The targets are checked on actions 1,500 to
+has never seen predicts nothing. The criteria are checked on actions 1,500 to
 1,999 of every seed.
 
 Usage::
@@ -66,8 +66,9 @@ WINDOW = 100
 CHANGES = (Op.PRESENT, Op.ABSENT, Op.GT, Op.LT, Op.X_LT, Op.X_GT)
 """The qualitative changes of a visual feature: appeared, vanished, grew, shrank, moved left, moved right."""
 TAIL = (1500, 2000)
-TARGETS = {"grid-observed": 0.0, "box-quiet": 0.05, "box": 0.10}
-"""The most surprised share in the tail, per world (or 1.5 times the floor's where that is higher)."""
+CRITERIA = {"grid-observed": 0.0, "box-quiet": 0.05, "box": 0.10}
+"""The criterion of surprise: the most surprised share in the tail, per world (or 1.5 times the floor's where
+that is higher)."""
 MAX_RULES, MAX_ATOMS = 80, 8
 
 
@@ -223,9 +224,9 @@ def _first_before(agent: Agent, events: tuple[Any, ...]) -> Observation:
 
 
 def verdict(result: dict[str, Any]) -> dict[str, bool]:
-    """Each target's verdict for one life."""
+    """Each criterion's verdict for one life."""
     world, tail, model, base = result["world"], result["tail"], result["model"], result["floor"]
-    limit = max(TARGETS[world], 1.5 * base["surprised"]) if world != "grid-observed" else 0.0
+    limit = max(CRITERIA[world], 1.5 * base["surprised"]) if world != "grid-observed" else 0.0
     checks = {
         "surprised": tail["surprised"] <= limit,
         "rules": model["rules"] <= MAX_RULES,
@@ -250,7 +251,7 @@ def report(results: list[dict[str, Any]], actions: int) -> str:
         "",
         "![learning curves](convergence.png)",
         "",
-        "Targets in the tail: `grid-observed` no surprise at all; `box-quiet` at most 5 % of actions surprised "
+        "Criteria in the tail: `grid-observed` no surprise at all; `box-quiet` at most 5 % of actions surprised "
         "(or 1.5 times the floor where that is higher), at least one validated prediction an action and coverage at "
         "least 90 % of the floor's; `box` at most 10 % (or 1.5 times the floor). Every world: at most "
         f"{MAX_RULES} prediction rules and no condition longer than {MAX_ATOMS} atoms at the end.",
@@ -283,7 +284,7 @@ def report(results: list[dict[str, Any]], actions: int) -> str:
         lines += [
             f"## {world}",
             "",
-            f"{held} of {len(rows)} seeds meet every target"
+            f"{held} of {len(rows)} seeds meet every criterion"
             + (f" (missed: {', '.join(f'{name} in {n}' for name, n in sorted(missed.items()))})." if missed else ".")
             + f" In the tail, on average: {tail['surprised']:.1%} of actions surprised against the floor's "
             f"{statistics.fmean(r['floor']['surprised'] for r in rows):.1%}, {tail['validated']:.2f} predictions "
@@ -292,7 +293,7 @@ def report(results: list[dict[str, Any]], actions: int) -> str:
             f"{model['probabilistic']:.0f} of them probabilistic.",
             "",
             "| seed | surprised | floor | validated / action | coverage | floor coverage | rules | probabilistic "
-            "| abstract | longest | mean | targets |",
+            "| abstract | longest | mean | criteria |",
             "|---|---|---|---|---|---|---|---|---|---|---|---|",
         ]
         for r in rows:

@@ -8,9 +8,11 @@ line and the tests import.
 from sbl_rules import Observation
 
 from .semantics import attribute, condition_holds, evaluate, holds, holds_on_pair, is_present, prediction_holds
+from .settings import Settings
 
 __all__ = [
     "Observation",
+    "Settings",
     "attribute",
     "condition_holds",
     "evaluate",

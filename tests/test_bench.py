@@ -22,19 +22,19 @@ from hypothesis import strategies as st
 import sbl_engine.benchmarking as benchmarking
 from sbl_engine.benchmarking import (
     DEMO,
+    LIMITS,
     PAPER_MS_PER_ACTION,
-    TARGETS,
     DemoSettings,
     Sizes,
     build_model,
     learned_rooms,
+    limits_met,
     machine,
     measure_files,
     model_for,
     model_of,
     one_core,
     percentile,
-    targets_met,
 )
 from sbl_engine.benchmarking.suite import unit_of
 from sbl_engine.benchmarking.world import STAGES
@@ -63,7 +63,7 @@ TINY = Sizes(
     demo=DemoSettings(goal_after=6, max_actions=12),
 )
 
-BLOCKS = ("machine", "run", "targets")
+BLOCKS = ("machine", "run", "limits")
 
 
 @pytest.fixture(scope="module")
@@ -181,15 +181,15 @@ def test_the_frame_is_the_sum_of_its_stages(results):
     )
 
 
-def test_targets_compare_each_figure_with_its_limit(results):
-    targets = results["targets"]
-    assert set(targets) == {key for key in TARGETS if key in results}
-    assert {"prover_split_ms_median", "world_render_plus_perception_ms", "learning_ms_per_action"} <= set(targets)
-    for key, target in targets.items():
-        assert target["figure"] == results[key] and target["limit"] == TARGETS[key]
-        assert target["met"] is (results[key] < TARGETS[key])
-    assert targets_met({"prover_split_ms_median": 6.0})["prover_split_ms_median"]["met"] is False
-    assert targets_met({"prover_split_ms_median": 4.0})["prover_split_ms_median"]["met"] is True
+def test_limits_compare_each_figure_with_its_limit(results):
+    limits = results["limits"]
+    assert set(limits) == {key for key in LIMITS if key in results}
+    assert {"prover_split_ms_median", "world_render_plus_perception_ms", "learning_ms_per_action"} <= set(limits)
+    for key, limit in limits.items():
+        assert limit["figure"] == results[key] and limit["limit"] == LIMITS[key]
+        assert limit["met"] is (results[key] < LIMITS[key])
+    assert limits_met({"prover_split_ms_median": 6.0})["prover_split_ms_median"]["met"] is False
+    assert limits_met({"prover_split_ms_median": 4.0})["prover_split_ms_median"]["met"] is True
 
 
 def test_the_machine_and_run_blocks(results):
@@ -206,14 +206,14 @@ def test_the_machine_and_run_blocks(results):
     assert machine()["cores"] == block["cores"]
 
 
-def test_the_text_report_names_every_figure_and_target(results):
+def test_the_text_report_names_every_figure_and_limit(results):
     text = format_figures(results)
     for key in results:
         if key not in BLOCKS:
             assert key in text
-    for key in results["targets"]:
+    for key in results["limits"]:
         assert f"{key}" in text
-    assert "targets (each figure must stay below its limit):" in text
+    assert "limits (each figure must stay below its limit):" in text
     assert "µs" in text and "MiB" in text
     line = next(line for line in text.splitlines() if "engine_cycle_ms_median@10_rules" in line)
     assert line.split()[-1] == "ms"

@@ -35,7 +35,9 @@ def test_a_life_reports_every_window_its_tail_its_model_and_the_floor():
     assert all(0.0 <= window["surprised"] <= 1.0 for window in result["windows"])
     assert result["model"]["rules"] > 0 and result["model"]["longest"] <= 8
     assert set(verdict(result)) == {"surprised", "rules", "atoms"}
-    assert "## grid-observed" in report([result], 250)
+    text = report([result], 250)
+    assert "## grid-observed" in text and "seeds meet every criterion" in text
+    assert "| mean | criteria |" in text and "target" not in text.lower()
 
 
 def test_the_report_is_written_again_from_saved_results(tmp_path):

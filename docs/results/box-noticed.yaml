@@ -1,6 +1,10 @@
 # yaml-language-server: $schema=../../schemas/world.schema.json
-# The paper's box (section V) with larger thresholds for what the learner notices (session 24,
-# measured on the #6 target and not kept: `benchmarks/target.py --world docs/results/session24_box-noticed.yaml`).
+# The paper's box (section V) with larger thresholds for what the learner notices: a centroid shift of
+# at most 8 px and a size change of at most 5 % are no change (perceptor.noticed_position, noticed_size).
+# These thresholds, and 8 px alone, were measured on the end-to-end goal run
+# (`python benchmarks/goal_runs.py --world FILE`); neither was adopted, and `box` declares none
+# (docs/algorithm.md, *Larger thresholds on the robot*; docs/robot.md).
+# tests/test_experiments_run.py reads it as a world that declares both.
 # Lengths in inches, angles in degrees; headings counter-clockwise from +x (east).
 # The box spans 0 <= x <= 48, 0 <= y <= 48; the north wall is at y = 48.
 kind: world

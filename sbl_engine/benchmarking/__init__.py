@@ -21,22 +21,23 @@ from .machine import machine
 from .planner import measure_planner
 from .prover import build_model, measure_model, measure_split
 from .rooms import START, Room, learned_rooms, model_of, trajectory
-from .suite import FULL, QUICK, TARGETS, Sizes, run_suite, targets_met
+from .suite import FULL, LIMITS, QUICK, Sizes, limits_met, run_suite
 from .timing import median_seconds, one_core, percentile, samples
 from .world import DEMO, PAPER_MS_PER_ACTION, DemoSettings, measure_frames, measure_learning
 
 __all__ = [
     "DEMO",
     "FULL",
+    "LIMITS",
     "PAPER_MS_PER_ACTION",
     "QUICK",
     "START",
-    "TARGETS",
     "DemoSettings",
     "Room",
     "Sizes",
     "build_model",
     "learned_rooms",
+    "limits_met",
     "machine",
     "measure_cycle",
     "measure_files",
@@ -54,6 +55,5 @@ __all__ = [
     "percentile",
     "run_suite",
     "samples",
-    "targets_met",
     "trajectory",
 ]

@@ -4,7 +4,7 @@ Both are set beside building the same z3 formulas alone (the encoding of
 :mod:`sbl_engine.prover.encoding`, no solving), so the ratio shows what
 solving, confirming the witness and bookkeeping add. Rules are generated
 deterministically from a fixed seed with :func:`sbl_engine.logic.split`,
-``refine`` and ``abstract``, as the learner makes them. Target: a split
+``refine`` and ``abstract``, as the learner makes them. Limit: a split
 identity of 10 atoms in under 5 ms.
 """
 

@@ -20,7 +20,7 @@ since whole pairs are never cut. Beside the figures are three blocks:
 ``machine`` (:func:`.machine.machine`), ``run`` (which sizes, wall and CPU
 seconds in all and by section: on a loaded machine the wall time is the
 larger) and
-``targets`` (each target figure's limit and whether this run met it).
+``limits`` (each limited figure, its limit and whether this run met it).
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ from .rooms import learned_rooms, model_of, trajectory
 from .timing import one_core
 from .world import DEMO, PAPER_MS_PER_ACTION, DemoSettings, measure_frames, measure_learning
 
-__all__ = ["FULL", "QUICK", "TARGETS", "UNITS", "Sizes", "run_suite", "targets_met", "unit_of"]
+__all__ = ["FULL", "LIMITS", "QUICK", "UNITS", "Sizes", "limits_met", "run_suite", "unit_of"]
 
 Progress = Callable[[str], None]
 Rooms = list[tuple[Rule, ...]]
@@ -141,7 +141,7 @@ QUICK = Sizes(
 """``sbl bench --quick``: models up to 1,000 rules (files of 300, rooms of 150 actions, no planning with
 10 rules, which exhausts its budget) and 70 actions of one demo run; under 30 s."""
 
-TARGETS: dict[str, float] = {
+LIMITS: dict[str, float] = {
     "engine_cycle_ms_median@50_rules": 0.5,
     "planner_ms_median@1000_rules": 100.0,
     "prover_split_ms_median": 5.0,
@@ -152,7 +152,7 @@ TARGETS: dict[str, float] = {
 }
 """The figures' limits, the paper's time per action among them: each figure must stay below its limit.
 
-The robot's targets are set on both its wall-clock and its processor time:
+The robot's limits are set on both its wall-clock and its processor time:
 on a machine busy with other work the first can miss while the second meets.
 """
 
@@ -247,17 +247,17 @@ def _learning(sizes: Sizes) -> dict[str, float]:
     return {f"learning_{renamed.get(name, name)}": value for name, value in learning.items()}
 
 
-def targets_met(figures: dict[str, Any]) -> dict[str, dict[str, Any]]:
-    """Each target of :data:`TARGETS` that ``figures`` has: its limit, the figure and whether it is below."""
+def limits_met(figures: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """Each limit of :data:`LIMITS` that ``figures`` has: its limit, the figure and whether it is below."""
     return {
         key: {"limit": limit, "figure": figures[key], "met": figures[key] < limit}
-        for key, limit in TARGETS.items()
+        for key, limit in LIMITS.items()
         if key in figures
     }
 
 
 def run_suite(sizes: Sizes = FULL, progress: Progress | None = None) -> dict[str, Any]:
-    """Run every benchmark at ``sizes``; the flat figures with ``machine``, ``run`` and ``targets``.
+    """Run every benchmark at ``sizes``; the flat figures with ``machine``, ``run`` and ``limits``.
 
     ``progress`` is told the name of each section as it starts.
     """
@@ -282,7 +282,7 @@ def run_suite(sizes: Sizes = FULL, progress: Progress | None = None) -> dict[str
         figures |= measure()
         spent[name] = {"seconds": time.perf_counter() - start, "cpu_seconds": time.process_time() - start_cpu}
     figures["machine"] = machine()
-    figures["targets"] = targets_met(figures)
+    figures["limits"] = limits_met(figures)
     figures["run"] = {
         "sizes": sizes.name,
         "seconds": time.perf_counter() - began,

@@ -3,7 +3,7 @@
 Per frame, the robot of ``box`` takes seeded random actions on one core
 (:func:`.timing.one_core`) and each stage is timed: physics (one action's
 motion), the camera render with its noise, the range reading, and
-perception. Target: under 30 ms for render plus perception at the camera's
+perception. Limit: under 30 ms for render plus perception at the camera's
 resolution (320x240 in ``box``).
 
 Per action, whole learning runs are timed at the demo's settings

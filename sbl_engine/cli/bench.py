@@ -9,11 +9,11 @@
 It times the learner's cycle and rule selection (indexed against a naive
 scan), the planner, the prover, model files (against PyYAML's C parser and
 emitters) and their memory, the robot per frame, and whole learning cycles
-per action at the demo's settings, and sets each target figure beside its
+per action at the demo's settings, and sets each limited figure beside its
 limit. Progress goes to standard error. The JSON keys are documented in
 :mod:`sbl_engine.benchmarking.suite`: flat figures named with their unit and
-model size, plus the ``machine``, ``run`` and ``targets`` blocks. The exit
-status is 0 whether or not the targets are met: timings depend on the
+model size, plus the ``machine``, ``run`` and ``limits`` blocks. The exit
+status is 0 whether or not the limits are met: timings depend on the
 machine and its load, which the output reports.
 """
 
@@ -33,7 +33,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "bench",
         help="run the performance suite: engine, planner, prover, files, memory, robot",
         description="Time the engine, planner, prover, model files and the robot, with the machine, "
-        "and set each target figure beside its limit. Progress goes to standard error.",
+        "and set each limited figure beside its limit. Progress goes to standard error.",
     )
     parser.add_argument(
         "--quick",
@@ -49,7 +49,7 @@ def _number(value: Any) -> str:
 
 
 def format_figures(results: dict[str, Any]) -> str:
-    """The suite's results as text: the machine, each section's figures, then the targets."""
+    """The suite's results as text: the machine, each section's figures, then the limits."""
     from sbl_engine.benchmarking.suite import unit_of
 
     machine = results["machine"]
@@ -65,10 +65,10 @@ def format_figures(results: dict[str, Any]) -> str:
             section = head
             lines.append(f"{section}:")
         lines.append(f"  {key:<48} {_number(results[key]):>12} {unit_of(key) or ''}".rstrip())
-    lines.append("targets (each figure must stay below its limit):")
-    for key, target in results["targets"].items():
-        verdict = "met" if target["met"] else "MISSED"
-        lines.append(f"  {key:<48} {_number(target['figure']):>12} < {_number(target['limit'])}  {verdict}")
+    lines.append("limits (each figure must stay below its limit):")
+    for key, limit in results["limits"].items():
+        verdict = "met" if limit["met"] else "MISSED"
+        lines.append(f"  {key:<48} {_number(limit['figure']):>12} < {_number(limit['limit'])}  {verdict}")
     return "\n".join(lines)
 
 

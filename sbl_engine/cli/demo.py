@@ -11,7 +11,7 @@ sensor, biased exploration). After :data:`GOAL_AFTER` actions it is given the
 goal scene ``red-blue`` at run time (section VII.A), plans with the rules it
 has learned, and goes there, learning on from every surprise; the run stops
 when a plan reaches the goal or after ``--max-actions`` (a sighting while
-exploring does not count: the goal stays, as with ``sbl learn --until plan``).
+exploring does not count: the goal stays, as with ``sbl learn``'s default).
 It is the same run as
 ``sbl learn --preset A --goal-scene red-blue --goal-after 60 --seed N``.
 

@@ -24,20 +24,20 @@ from sbl_rules import LocatedError, SblError, __version__
 __all__ = ["COMMANDS", "build_parser", "main"]
 
 COMMANDS: tuple[str, ...] = (
-    "bench",
-    "check",
-    "convert",
     "demo",
-    "experiments",
-    "export",
-    "fmt",
     "learn",
     "plan",
-    "prove",
     "settings",
+    "experiments",
+    "check",
+    "prove",
+    "convert",
+    "fmt",
+    "export",
     "world",
+    "bench",
 )
-"""Sub-command modules of :mod:`sbl_engine.cli`, in the order ``--help`` lists them."""
+"""Sub-command modules of :mod:`sbl_engine.cli`, in the order ``--help`` lists them: the main job first."""
 
 
 class _Parser(argparse.ArgumentParser):

@@ -61,7 +61,8 @@ Instance = tuple[Observation, Observation]
 
 @dataclass(frozen=True, slots=True)
 class Branching:
-    """The switch of probabilistic branching and its bounds (``Agent(branching=Branching())``).
+    """Probabilistic branching for the paper's reasons and its bounds (the settings ``beyond.branching`` and
+    ``beyond.max_branches``).
 
     Attributes:
         max_branches: the most branches a rule carries; a surprise beyond them stays unexplained.

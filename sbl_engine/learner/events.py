@@ -203,8 +203,8 @@ class GoalSet:
 class GoalSeen:
     """The goal came into view after an action that no plan chose; it stays the goal.
 
-    Only an agent that reaches goals by plan alone (``Agent(reach_by_plan=True)``)
-    publishes it; any other agent reaches the goal then (:class:`GoalReached`,
+    Only an agent that reaches goals by plan alone (``acting.until: plan``, the default)
+    publishes it; one with ``until: seen`` reaches the goal then (:class:`GoalReached`,
     ``by_plan`` false).
     """
 

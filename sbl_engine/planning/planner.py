@@ -145,13 +145,13 @@ class SearchResult:
 
     ``closest`` is the way to the node of least estimate among those that count on no feature out of
     view at the start (nothing appeared along the way), when that estimate is below the start's; else
-    ``None``. It is not a plan: it ends where the goal is not, and it is what an agent may explore along
-    (``Agent(approach="any")``). ``closest_in_view`` is the same among the nodes that also keep every
+    ``None``. It is not a plan: it ends where the goal is not. ``closest_in_view`` is the same among the
+    nodes that also keep every
     feature of the goal scene in view (so the start saw them all; a condition goal has no scene, and its
     ways are ``closest``'s). Without the scene in view the estimate knows nothing of how far its features
     are (each costs 1), and what a forecast can lower is the count of features in view that the scene has
-    not: a turn to face fewer of them looks nearer, and is no step towards the goal
-    (``Agent(approach="in-view")``, the robot's default).
+    not: a turn to face fewer of them looks nearer, and is no step towards the goal. An agent explores
+    along ``closest_in_view`` (the setting ``acting.approach: in-view``, the default).
     """
 
     plan: Plan | None
