@@ -61,6 +61,8 @@ TINY = Sizes(
     frames=3,
     seeds=(0,),
     demo=DemoSettings(goal_after=6, max_actions=12),
+    goal_seeds=(100,),
+    goal_actions=66,
 )
 
 BLOCKS = ("machine", "run", "limits")
@@ -201,7 +203,7 @@ def test_the_machine_and_run_blocks(results):
     assert results["run"]["sizes"] == "tiny"
     assert results["run"]["seconds"] > 0 and results["run"]["cpu_seconds"] > 0
     sections = results["run"]["sections"]
-    assert len(sections) == 7 and "planner" in sections
+    assert len(sections) == 8 and "planner" in sections
     assert sum(s["cpu_seconds"] for s in sections.values()) <= results["run"]["cpu_seconds"]
     assert machine()["cores"] == block["cores"]
 
@@ -305,3 +307,15 @@ def test_units_are_read_from_the_words_of_a_key():
     assert unit_of("memory_per_rule_bytes@10_rules") == "bytes"
     assert unit_of("selection_naive_over_indexed@10_rules") == "x"
     assert unit_of("engine_rules@10_rules") is None and unit_of("world_frames") is None
+
+
+def test_goal_seeking_runs_set_the_learners_cost_beside_the_worlds(results):
+    """Four runs, one a corner scene; the learner's cost is a positive multiple of the world's, and every
+    search that found no plan is counted with its step's time and nodes."""
+    assert results["goals_runs"] == 4 and 0 <= results["goals_reached_by_plan"] <= 4
+    assert results["goals_world_ms_per_action_median"] > 0 and results["goals_learner_ms_per_action_median"] > 0
+    assert results["goals_learner_over_world_p90"] >= results["goals_learner_over_world_median"] > 0
+    assert 0 <= results["goals_searches_failed"] <= results["goals_searches"]
+    if results["goals_searches_failed"]:
+        assert results["goals_failed_search_step_ms_p90"] >= results["goals_failed_search_step_ms_median"] > 0
+    assert {"goals_learner_over_world_median", "goals_failed_search_step_ms_median"} <= set(results["limits"])

@@ -51,8 +51,10 @@ def test_json_has_the_keys_of_learn_and_the_counters_go_on_from_the_model(model_
 def test_the_default_seed_is_the_models_plus_one_and_a_summary_is_printed(model_file, capsys):
     status = main(["plan", "--model", str(model_file), "--goal-scene", "red-blue", "--max-actions", "3"])
     lines = capsys.readouterr().out.splitlines()
-    assert lines[-2].startswith("set A, seed 1: ") and " actions in this run (" in lines[-2]
+    assert lines[-3].startswith("set A, seed 1: ") and " actions in this run (" in lines[-3]
+    assert lines[-2].endswith(" s of them in the world")
     assert status == (0 if "reached by a plan" in lines[-1] else 1)
+    assert max(len(line) for line in lines) <= 100
 
 
 def test_a_bad_model_file_is_located_and_exits_1(tmp_path, capsys):

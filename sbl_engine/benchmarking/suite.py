@@ -2,9 +2,11 @@
 
 :func:`run_suite` measures, in this order: the large models (:mod:`.rooms`),
 the engine's cycle and rule selection, the planner, the model files and
-their memory, the prover, the robot per frame, and whole learning cycles per
-action. Every figure is a number under a flat key that names its section,
-its quantity, its unit and, where it depends on one, the model's size::
+their memory, the prover, the robot per frame, whole learning cycles per
+action, and goal-seeking runs: the learner's and the planner's cost per action
+over the world's, and the searches that found no plan (:mod:`.goals`). Every figure
+is a number under a flat key that names its section, its quantity, its unit and,
+where it depends on one, the model's size::
 
     engine_cycle_ms_median@1000_rules    selection_naive_over_indexed@1000_rules
     files_load_over_cloader@10000_rules  world_render_plus_perception_ms
@@ -34,6 +36,7 @@ from sbl_rules import Rule
 
 from .engine import measure_cycle, measure_selection
 from .files import measure_files, measure_memory, model_for
+from .goals import measure_goal_runs
 from .machine import machine
 from .planner import measure_planner
 from .prover import measure_model, measure_split
@@ -84,6 +87,8 @@ class Sizes:
         frames: robot frames timed.
         seeds: seeds of the demo runs timed per action.
         demo: the settings of those runs (the demo's own, :data:`.world.DEMO`, but in tests).
+        goal_seeds: seeds of the goal-seeking runs (:mod:`.goals`), each run towards the four corner scenes.
+        goal_actions: the most actions of each goal-seeking run.
     """
 
     name: str
@@ -101,6 +106,8 @@ class Sizes:
     frames: int
     seeds: tuple[int, ...]
     demo: DemoSettings = DEMO
+    goal_seeds: tuple[int, ...] = (100, 101)
+    goal_actions: int = 400
 
 
 FULL = Sizes(
@@ -137,9 +144,12 @@ QUICK = Sizes(
     frames=60,
     seeds=(0,),
     demo=DemoSettings(max_actions=DEMO.goal_after + 10),
+    goal_seeds=(100,),
+    goal_actions=160,
 )
 """``sbl bench --quick``: models up to 1,000 rules (files of 300, rooms of 150 actions, no planning with
-10 rules, which exhausts its budget) and 70 actions of one demo run; under 30 s."""
+10 rules, which exhausts its budget), 70 actions of one demo run and four goal-seeking runs of 160 actions;
+a few minutes at most."""
 
 LIMITS: dict[str, float] = {
     "engine_cycle_ms_median@50_rules": 0.5,
@@ -149,6 +159,8 @@ LIMITS: dict[str, float] = {
     "world_render_plus_perception_cpu_ms": 30.0,
     "learning_ms_per_action": PAPER_MS_PER_ACTION,
     "learning_cpu_ms_per_action": PAPER_MS_PER_ACTION,
+    "goals_learner_over_world_median": 3.0,
+    "goals_failed_search_step_ms_median": 50.0,
 }
 """The figures' limits, the paper's time per action among them: each figure must stay below its limit.
 
@@ -247,6 +259,11 @@ def _learning(sizes: Sizes) -> dict[str, float]:
     return {f"learning_{renamed.get(name, name)}": value for name, value in learning.items()}
 
 
+def _goals(sizes: Sizes) -> dict[str, float]:
+    found = measure_goal_runs(sizes.goal_seeds, sizes.goal_actions)
+    return {f"goals_{name}": value for name, value in found.items()}
+
+
 def limits_met(figures: dict[str, Any]) -> dict[str, dict[str, Any]]:
     """Each limit of :data:`LIMITS` that ``figures`` has: its limit, the figure and whether it is below."""
     return {
@@ -274,6 +291,7 @@ def run_suite(sizes: Sizes = FULL, progress: Progress | None = None) -> dict[str
         ("prover", lambda: _prover(sizes)),
         ("robot per frame", lambda: _world(sizes)),
         ("learning per action (demo settings)", lambda: _learning(sizes)),
+        ("goal-seeking runs (set A, the corner scenes)", lambda: _goals(sizes)),
     )
     figures: dict[str, Any] = {}
     for name, measure in sections:

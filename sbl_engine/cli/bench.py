@@ -38,7 +38,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument(
         "--quick",
         action="store_true",
-        help="models up to 1,000 rules, the first 70 actions of one demo run (under 30 s)",
+        help="models up to 1,000 rules, the first 70 actions of one demo run, four short goal-seeking runs",
     )
     parser.add_argument("--json", action="store_true", help="print one JSON object of every figure")
     parser.set_defaults(handler=bench)

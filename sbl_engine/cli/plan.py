@@ -103,6 +103,7 @@ def plan(args: argparse.Namespace) -> int:
     if seed is None:
         seed = provenance.seed + 1 if provenance is not None and provenance.seed is not None else 0
     before = model.learner.actions if model.learner is not None else 0
+    printer = None if args.json else ProgressPrinter(sys.stdout)
     result = run_learning(
         world=world,
         preset=args.preset,
@@ -110,8 +111,9 @@ def plan(args: argparse.Namespace) -> int:
         max_actions=args.max_actions,
         goal=args.goal_scene,
         resume=model,
-        on_event=None if args.json else ProgressPrinter(sys.stdout),
+        on_event=printer,
         settings=settings,
+        on_world=None if printer is None else lambda robot: printer.name_features(robot.perceptor.alias),
     )
     if args.out is not None:
         save_model(result.agent.to_model(), Path(args.out))
@@ -129,8 +131,9 @@ def _print_summary(summary: dict[str, object], actions: int, args: argparse.Name
     print(
         f"set {summary['preset']}, seed {summary['seed']}: {actions} actions in this run "
         f"({summary['actions']} in all), {summary['predictions']} predictions, {summary['surprises']} surprises, "
-        f"{summary['rules']} rules, {summary['seconds']} s"
+        f"{summary['rules']} rules"
     )
+    print(f"{summary['seconds']} s, {summary['environment_seconds']} s of them in the world")
     print_creation_priority(summary)
     if summary["reached_by_plan"]:
         print(f"goal {args.goal_scene} reached by a plan of {summary['plan_length']} action(s)")
