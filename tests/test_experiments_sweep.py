@@ -287,3 +287,35 @@ def test_cli_resume_without_a_folder_is_refused(capsys: pytest.CaptureFixture[st
     assert main(["experiments", "--sets", "H", "--seeds", "1", "--resume"]) == 2
     error = capsys.readouterr().err
     assert "--resume needs --out" in error and "Traceback" not in error
+
+
+def test_a_journal_keeps_the_settings_and_runs_trials_of_other_settings_again(tmp_path: Path) -> None:
+    path = tmp_path / JOURNAL_NAME
+    trial = Trial("B", 0, "box", "red-blue", 60, 100)
+    mine = Settings.of(budget=50).changes()
+    Journal(path, settings=mine).record(trial, {"actions": 7})
+    assert json.loads(path.read_text())["settings"] == {"planner": {"budget": 50}}
+    assert Journal(path, resume=True, settings=mine).finished() == {trial: {"actions": 7}}
+    other = Journal(path, resume=True)
+    assert other.finished() == {} and other.other_versions == 1
+
+
+def test_sbl_experiments_runs_every_trial_with_the_settings_file(tmp_path: Path, monkeypatch, capsys) -> None:
+    import sbl_engine.experiments.run as run
+
+    given: list[Settings] = []
+    real = run.run_learning
+
+    def recording(**arguments: Any) -> Any:
+        given.append(arguments["settings"])
+        return real(**arguments)
+
+    monkeypatch.setattr(run, "run_learning", recording)
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("planner:\n  budget: 40\n", encoding="utf-8")
+    argv = ["experiments", "--sets", "B", "--seeds", "1", "--max-actions", "12", "--workers", "1"]
+    assert main([*argv, "--settings", str(mine), "--out", str(tmp_path / "out")]) == 0
+    capsys.readouterr()
+    assert given and all(chosen == Settings.of(budget=40, until="seen") for chosen in given)
+    record = json.loads((tmp_path / "out" / JOURNAL_NAME).read_text().splitlines()[0])
+    assert record["settings"] == {"planner": {"budget": 40}}
