@@ -1,4 +1,4 @@
-"""Dependencies point one way: sbl_rules imports no numpy, simulator, solver or engine."""
+"""Dependencies point one way: sbl_rules imports no numpy, simulator, solver or engine; the engine core no world."""
 
 import subprocess
 import sys
@@ -24,3 +24,17 @@ def test_engine_core_does_not_import_the_robot_adapter():
         " sbl_engine.planning, sbl_engine.symbolic_world, sbl_engine.environment"
     )
     assert not {m for m in loaded if m.startswith("sbl_engine.robot") or m.split(".")[0] in ("cv2", "pymunk")}
+
+
+def test_engine_core_does_not_import_gymnasium_or_its_worlds():
+    loaded = _modules_after(
+        "import sbl_engine, sbl_engine.logic, sbl_engine.semantics, sbl_engine.prover, sbl_engine.learner,"
+        " sbl_engine.planning, sbl_engine.symbolic_world, sbl_engine.environment"
+    )
+    assert not {m for m in loaded if m.startswith("sbl_engine.gym") or m.split(".")[0] in ("gymnasium", "minigrid")}
+
+
+def test_the_gymnasium_adapter_imports_minigrid_only_when_a_minigrid_world_is_made():
+    loaded = _modules_after("import sbl_engine.gym")
+    assert "gymnasium" in loaded and "sbl_engine.learner" in loaded
+    assert not {m for m in loaded if m.split(".")[0] == "minigrid" or m.startswith("sbl_engine.robot")}

@@ -1,10 +1,11 @@
-"""``sbl learn``: one learning life, of the simulated robot or in a symbolic world.
+"""``sbl learn``: one learning life, of the simulated robot, in a symbolic world or in a Gymnasium one.
 
 ::
 
     sbl learn --world box --preset A --seed 3 --goal-scene red-blue --goal-after 60 --max-actions 400
     sbl learn --settings mine.yaml --out box.yaml
     sbl learn --resume box.yaml --max-actions 800
+    sbl learn --world minigrid:MiniGrid-Empty-8x8-v0 --goal '(Reward, >, 0)' --max-actions 1500
 
 The robot starts at a random pose drawn from ``--seed`` and learns with one of
 Table 1's presets (``A``-``H``) and the settings of ``--settings`` (any subset
@@ -66,7 +67,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     )
     world = parser.add_argument_group("what to learn in")
     world.add_argument(
-        "--world", metavar="W", help="world name or file: box, box-quiet, grid, grid-observed, ... (default: box)"
+        "--world",
+        metavar="W",
+        help="world name or file: box, box-quiet, grid, grid-observed, minigrid:ENV_ID, ... (default: box)",
     )
     world.add_argument(
         "--preset", type=str.upper, choices=tuple(PRESETS), metavar="P", help="Table 1's set A-H (default: A)"
@@ -162,6 +165,50 @@ def _learn_symbolic(args: argparse.Namespace, trace: Callable[[Event], None] | N
     return 0
 
 
+def _learn_gym(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> int:
+    """``sbl learn`` in a Gymnasium world (``minigrid:ENV_ID``, ``gym:ENV_ID``): a goal clause such as
+    ``(Reward, >, 0)``, a seed, a life, a model and a trace."""
+    from sbl_engine.gym import run_gym
+    from sbl_engine.reporting import ProgressPrinter
+    from sbl_rules.io.formats import save_model
+
+    given = (args.resume, args.goal_scene, args.preset, args.checkpoint_every)
+    if any(value is not None for value in given) or args.interactive:
+        raise SblError(
+            f"sbl learn: --world {args.world} takes --seed, --settings, --max-actions, --goal, --goal-after, --out, "
+            "--trace and --json only"
+        )
+    printer = None if args.json else ProgressPrinter(sys.stdout)
+    seed = 0 if args.seed is None else args.seed
+    goal_after = 0 if args.goal_after is None else args.goal_after
+    run = run_gym(
+        args.world,
+        seed,
+        args.max_actions,
+        args.goal,
+        _both(trace, printer),
+        goal_after=goal_after,
+        settings=read_settings(args),
+    )
+    if args.out is not None:
+        save_model(run.agent.to_model(), args.out)
+    summary = run.summary()
+    if args.json:
+        print(json.dumps(summary, sort_keys=True))
+    else:
+        print(
+            f"{summary['world']}, seed {summary['seed']}: {summary['actions']} actions in {summary['episodes']} "
+            f"episodes, {summary['surprises']} surprises, {summary['rules']} rules, {summary['seconds']} s"
+        )
+        if args.goal is not None:
+            how = "by a plan" if summary["reached_by_plan"] else "not by a plan"
+            done = f"reached after {summary['goal_at']} actions, {how}" if summary["goal_reached"] else "not reached"
+            print(f"goal {args.goal} {done}")
+        if args.out is not None:
+            print(f"model saved to {args.out}")
+    return 0
+
+
 def _check_world(world: str, symbolic: Iterable[str]) -> None:
     """A world that is neither a robot's world nor a symbolic one is refused, naming both kinds."""
     from sbl_engine.robot.errors import RobotError
@@ -170,17 +217,20 @@ def _check_world(world: str, symbolic: Iterable[str]) -> None:
     try:
         find_world(world)
     except RobotError as error:
-        raise SblError(f"{error}; symbolic: {', '.join(symbolic)}") from None
+        raise SblError(f"{error}; symbolic: {', '.join(symbolic)}; Gymnasium: minigrid:ENV_ID, gym:ENV_ID") from None
 
 
 def _learn(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> int:
     from sbl_engine.experiments.checkpoint import DEFAULT_EVERY, EXIT_STATUS, Checkpointer
     from sbl_engine.experiments.run import run_learning
     from sbl_engine.experiments.symbolic import GRID_WORLDS
+    from sbl_engine.gym.specs import is_gym_spec
     from sbl_rules.io.formats import load_model
 
     if args.resume is None and args.world in GRID_WORLDS:
         return _learn_symbolic(args, trace)
+    if args.resume is None and args.world is not None and is_gym_spec(args.world):
+        return _learn_gym(args, trace)
     if args.checkpoint_every is not None and args.out is None:
         raise SblError("sbl learn: --checkpoint-every needs --out")
     settings = read_settings(args)
