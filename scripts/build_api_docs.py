@@ -35,6 +35,7 @@ MODULES: tuple[str, ...] = (
     "sbl_engine.reporting",
     "sbl_engine.experiments",
     "sbl_engine.robot",
+    "sbl_engine.gym",
     "sbl_engine.benchmarking",
     "sbl_engine.cli",
 )
