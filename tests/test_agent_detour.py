@@ -5,17 +5,15 @@ from dataclasses import replace
 from itertools import product
 
 import pytest
+from paper import PAPER_ROBOT
 
 from sbl_engine.learner import ActionChosen, Agent, PlanFound, PlanNotFound
-from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import Observation
 
 POSES = [(x, y, h) for x, y, h in product(range(5), range(6), range(0, 8, 2))]
 
-PAPER = Settings.of(
-    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
-)
+PAPER = PAPER_ROBOT
 """The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
 when seen, forecasts from each rule's last success."""
 

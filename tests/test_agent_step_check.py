@@ -4,6 +4,7 @@ relied on prediction rules only and none of them was surprised."""
 from dataclasses import replace
 
 import pytest
+from paper import PAPER_ROBOT
 from pydantic import ValidationError
 
 from sbl_engine.learner import Agent, PlanAbandoned, Surprise
@@ -12,9 +13,7 @@ from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import Observation
 from sbl_rules.learning import PlanStep
 
-PAPER = Settings.of(
-    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
-)
+PAPER = PAPER_ROBOT
 """The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
 when seen, forecasts from each rule's last success."""
 

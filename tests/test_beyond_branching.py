@@ -12,6 +12,7 @@ import jsonschema
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from paper import PAPER_LEARNER
 from pydantic import ValidationError
 
 from sbl_engine.cli import main
@@ -74,15 +75,7 @@ from sbl_rules.strategies import (
 
 FAST = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 PROVED = settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-PAPER = Settings.of(
-    reasons="first",
-    explore_by="action",
-    approach="off",
-    step_check="forecast",
-    until="seen",
-    magnitudes="last",
-    combinations=4,
-)
+PAPER = PAPER_LEARNER
 """The paper's learner and robot, which branching was made for: the first difference as the reason, every
 action drawn alike, no step towards the nearest forecast, a plan step judged by its forecast, a goal reached
 when first seen, forecasts from each rule's last success in up to four combinations."""

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from paper import PAPER_LEARNER
 from pydantic import ValidationError
 
 from sbl_engine.cli import main
@@ -53,15 +54,7 @@ from sbl_rules.strategies import (
 FAR = Observation({"RedWall": (3600, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
 NEARER = Observation({"RedWall": (4800, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
 RED, FLOOR = Condition("RedWall", "%"), Condition("WhiteFloor", "%")
-PAPER = Settings.of(
-    reasons="first",
-    explore_by="action",
-    approach="off",
-    step_check="forecast",
-    until="seen",
-    magnitudes="last",
-    combinations=4,
-)
+PAPER = PAPER_LEARNER
 """The paper's learner and robot, which forgetting was made for: the first difference as the reason, every
 action drawn alike, no step towards the nearest forecast, a plan step judged by its forecast, a goal reached
 when first seen, forecasts from each rule's last success in up to four combinations."""

@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import pytest
+from paper import PAPER_ROBOT
 
 from sbl_engine.learner import (
     ActionChosen,
@@ -24,9 +25,7 @@ from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, ModelError, Not, Observation, Prediction, Rule, WorldModel
 
-PAPER = Settings.of(
-    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
-)
+PAPER = PAPER_ROBOT
 """The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
 when seen, forecasts from each rule's last success."""
 

@@ -10,6 +10,7 @@ from typing import get_args
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+from paper import PAPER_ROBOT
 from pydantic import ValidationError
 
 from sbl_engine.learner import ActionChosen, Agent, Significance, action_effects, by_effect, effect_groups, futile
@@ -19,9 +20,7 @@ from sbl_engine.settings import ActingSettings, Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import DEFAULT_PRIORITY, Observation
 
-PAPER = Settings.of(
-    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
-)
+PAPER = PAPER_ROBOT
 """The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
 when seen, forecasts from each rule's last success."""
 

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from paper import PAPER_ROBOT
 
 from sbl_engine.learner import Agent
 from sbl_engine.settings import Settings
@@ -20,9 +21,7 @@ FORMATS = ("yaml", "json", "sbl")
 SNAPSHOT = (7, 24, 20)
 """A life (seed, steps, goal after) that ends with a goal, a planning failure and a failed transition."""
 
-PAPER = Settings.of(
-    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
-)
+PAPER = PAPER_ROBOT
 """The paper's robot: every action drawn alike, no step towards a nearest forecast, a goal reached when seen."""
 
 

@@ -7,9 +7,9 @@ order the rules are learned; the paper numbers them differently.
 """
 
 import pytest
+from paper import PAPER_ROBOT
 
 from sbl_engine.learner import Agent, RuleAbstracted, RuleCreated, RuleRefined, RuleSplit
-from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, Not, Or, Prediction
 
@@ -17,15 +17,7 @@ RED = Condition("RedWall", "%")
 FLOOR = Condition("WhiteFloor", "%")
 CLOSE = Condition("RedWall", ">", 3000)
 
-PAPER = Settings.of(
-    explore_by="action",
-    approach="off",
-    step_check="forecast",
-    until="seen",
-    magnitudes="last",
-    combinations=4,
-    verify=True,
-)
+PAPER = PAPER_ROBOT.replace(verify=True)
 """The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
 when seen, forecasts from each rule's last success; the prover checks every step of learning."""
 

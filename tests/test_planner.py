@@ -5,6 +5,7 @@ import math
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from paper import PAPER_ROBOT
 from processes import outputs_under_hash_seeds
 
 from sbl_engine.learner import (
@@ -32,7 +33,6 @@ from sbl_engine.planning import (
     search,
     settled,
 )
-from sbl_engine.settings import Settings
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, ModelError, Not, Observation, Or, Prediction, Rule, WorldModel
 from sbl_rules.strategies import observations
@@ -43,9 +43,7 @@ NEAR = Observation({"RedWall": (6000, 160, 70), "WhiteFloor": (3000, 160, 200)},
 FULL = Observation({"RedWall": (7200, 160, 70)}, {"Range": 10})
 RED, FLOOR = Condition("RedWall", "%"), Condition("WhiteFloor", "%")
 
-PAPER = Settings.of(
-    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
-)
+PAPER = PAPER_ROBOT
 """The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
 when seen, forecasts from each rule's last success."""
 

@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import pytest
 from hypothesis import given, settings
+from paper import PAPER_ROBOT
 from pydantic import ValidationError
 
 from sbl_engine.learner import ActionChosen, Agent, PlanNotFound
@@ -31,9 +32,7 @@ APPROACH = [
 ]
 FAR_GOAL = GoalScene(_wall(12000))
 
-PAPER = Settings.of(
-    explore_by="action", approach="off", step_check="forecast", until="seen", magnitudes="last", combinations=4
-)
+PAPER = PAPER_ROBOT
 """The paper's robot: every action drawn alike, no approach, steps judged by their forecasts, a goal reached
 when seen, forecasts from each rule's last success."""
 
