@@ -72,9 +72,11 @@ class Observation:
     the same way: ``(Range, <, 50)``.
     """
 
-    __slots__ = ("_features", "_hash", "_sensors")
+    __slots__ = ("_feature_view", "_features", "_hash", "_sensor_view", "_sensors")
     _features: dict[str, FeatureState]
     _sensors: dict[str, Number]
+    _feature_view: Mapping[str, FeatureState]
+    _sensor_view: Mapping[str, Number]
     _hash: int
 
     def __init__(
@@ -87,10 +89,7 @@ class Observation:
         clash = feats.keys() & sens.keys()
         if clash:
             raise ModelError(f"{sorted(clash)[0]!r} is both a feature and a sensor")
-        object.__setattr__(self, "_features", dict(sorted(feats.items())))
-        object.__setattr__(self, "_sensors", dict(sorted(sens.items())))
-        items = (tuple(self._features.items()), tuple(self._sensors.items()))
-        object.__setattr__(self, "_hash", hash(items))
+        self._fill(dict(sorted(feats.items())), dict(sorted(sens.items())))
 
     @classmethod
     def from_checked(
@@ -104,22 +103,30 @@ class Observation:
         through the constructor, which checks.
         """
         made = object.__new__(cls)
-        feats = {name: FeatureState(*features[name]) for name in sorted(features)}
-        sens = {name: sensors[name] for name in sorted(sensors)}
-        object.__setattr__(made, "_features", feats)
-        object.__setattr__(made, "_sensors", sens)
-        object.__setattr__(made, "_hash", hash((tuple(feats.items()), tuple(sens.items()))))
+        made._fill(
+            {name: FeatureState(*features[name]) for name in sorted(features)},
+            {name: sensors[name] for name in sorted(sensors)},
+        )
         return made
+
+    def _fill(self, features: dict[str, FeatureState], sensors: dict[str, Number]) -> None:
+        """Set the parts, their read-only views (made once: the planner reads them millions of times) and the hash."""
+        set_slot = object.__setattr__
+        set_slot(self, "_features", features)
+        set_slot(self, "_sensors", sensors)
+        set_slot(self, "_feature_view", MappingProxyType(features))
+        set_slot(self, "_sensor_view", MappingProxyType(sensors))
+        set_slot(self, "_hash", hash((tuple(features.items()), tuple(sensors.items()))))
 
     @property
     def features(self) -> Mapping[str, FeatureState]:
         """Present features by name, in name order (a read-only view)."""
-        return MappingProxyType(self._features)
+        return self._feature_view
 
     @property
     def sensors(self) -> Mapping[str, Number]:
         """Scalar sensor readings by name, in name order (a read-only view)."""
-        return MappingProxyType(self._sensors)
+        return self._sensor_view
 
     def feature(self, name: str) -> FeatureState | None:
         """The state of feature ``name``, or ``None`` when it is absent."""

@@ -74,18 +74,33 @@ def distance(first: Observation, second: Observation, bound: float = math.inf) -
     Once the sum reaches ``bound`` it is returned as it stands (some value at least ``bound``):
     a search for the nearest need not finish adding up a candidate that has lost.
     """
+    return _distance(first.features, first.sensors, second.features, second.sensors, bound)
+
+
+def _distance(
+    features: Mapping[str, FeatureState],
+    sensors: Mapping[str, float],
+    other_features: Mapping[str, FeatureState],
+    other_sensors: Mapping[str, float],
+    bound: float,
+) -> float:
+    """:func:`distance` of two observations given by their parts, :func:`state_distance` written out: the
+    planner calls it for every remembered instance of an action, from every state it forecasts."""
     total = 0.0
-    for name, state in first.features.items():
+    log = math.log
+    for name, state in features.items():
         if total >= bound:
             return total
-        other = second.feature(name)
+        other = other_features.get(name)
         if other is None:
             total += FEATURE_MISMATCH
             continue
-        total += state_distance(state, other)
-    total += FEATURE_MISMATCH * sum(1 for name in second.features if name not in first.features)
-    for name, reading in first.sensors.items():
-        other_reading = second.sensor(name)
+        total += abs(log((state[0] + 1) / (other[0] + 1))) + (
+            abs(state[1] - other[1]) + abs(state[2] - other[2])
+        ) / _POSITION_SCALE
+    total += FEATURE_MISMATCH * sum(1 for name in other_features if name not in features)
+    for name, reading in sensors.items():
+        other_reading = other_sensors.get(name)
         total += FEATURE_MISMATCH if other_reading is None else abs(reading - other_reading) / _SENSOR_SCALE
     return total
 
@@ -114,15 +129,25 @@ class NearestInstances:
                 for name, reading in seen.sensors.items():
                     low, high = self.readings.get(name, (reading, reading))
                     self.readings[name] = (min(low, reading), max(high, reading))
+        self._parts = {
+            action: [(before.features, before.sensors) for before, _ in instances]
+            for action, instances in self._by_action.items()
+        }
+        """Each remembered "before", as its features and sensors, by action."""
         self._found: dict[tuple[str, Observation], tuple[int, Instance] | None] = {}
-        self._with: dict[tuple[str, str, bool], list[tuple[int, Instance]]] = {}
-        """The instances of an action that saw a name before and after: (action, name, is a sensor)."""
+        self._with: dict[tuple[str, str, bool], list[tuple[int, Instance, FeatureState | float]]] = {}
+        """The instances of an action that saw a name before and after, with what their "before" saw of it:
+        (action, name, is a sensor)."""
         for action, instances in self._by_action.items():
             for index, (before, after) in enumerate(instances):
                 for name in sorted(before.features.keys() & after.features.keys()):
-                    self._with.setdefault((action, name, False), []).append((index, (before, after)))
+                    self._with.setdefault((action, name, False), []).append(
+                        (index, (before, after), before.features[name])
+                    )
                 for name in sorted(before.sensors.keys() & after.sensors.keys()):
-                    self._with.setdefault((action, name, True), []).append((index, (before, after)))
+                    self._with.setdefault((action, name, True), []).append(
+                        (index, (before, after), before.sensors[name])
+                    )
         self._found_for: dict[tuple[str, str, FeatureState | float], tuple[int, Instance] | None] = {}
 
     def __len__(self) -> int:
@@ -135,10 +160,12 @@ class NearestInstances:
         if key in self._found:
             return self._found[key]
         instances = self._by_action.get(action, ())
+        parts = self._parts.get(action, ())
+        features, sensors = observation.features, observation.sensors
         best: tuple[int, Instance] | None = None
         best_distance = math.inf
         for index in range(len(instances) - 1, -1, -1):
-            gap = distance(observation, instances[index][0], best_distance)
+            gap = _distance(features, sensors, *parts[index], best_distance)
             if gap < best_distance:
                 best, best_distance = (index, instances[index]), gap
         self._found[key] = best
@@ -158,13 +185,18 @@ class NearestInstances:
             return self._found_for[key]
         best: tuple[int, Instance] | None = None
         best_distance = math.inf
-        for index, instance in reversed(self._with.get((action, name, state is None), ())):
-            if isinstance(seen, FeatureState):
-                gap = state_distance(seen, instance[0].features[name])
-            else:
-                gap = abs(seen - instance[0].sensors[name]) / _SENSOR_SCALE
-            if gap < best_distance:
-                best, best_distance = (index, instance), gap
+        candidates = reversed(self._with.get((action, name, state is None), ()))
+        if state is not None:
+            log, size, x, y = math.log, state[0] + 1, state[1], state[2]
+            for index, instance, other in candidates:
+                gap = abs(log(size / (other[0] + 1))) + (abs(x - other[1]) + abs(y - other[2])) / _POSITION_SCALE
+                if gap < best_distance:
+                    best, best_distance = (index, instance), gap
+        else:
+            for index, instance, reading in candidates:
+                gap = abs(seen - reading) / _SENSOR_SCALE
+                if gap < best_distance:
+                    best, best_distance = (index, instance), gap
         self._found_for[key] = best
         return best
 

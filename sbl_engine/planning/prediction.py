@@ -359,6 +359,8 @@ class Forecaster:
         bases = []
         made: set[tuple] = set()
         for pick in _cheapest_picks(sizes, self._most * 2):
+            if len(bases) == self._most:
+                break
             features = {name: list(state) for name, state in observation.features.items()}
             sensors, appeared = dict(observation.sensors), set[str]()
             for rule, index in zip(rules, pick, strict=True):
@@ -376,8 +378,6 @@ class Forecaster:
             if key in made:
                 continue
             made.add(key)
-            if len(made) > self._most:
-                break
             doubts = {
                 rule.id: self._doubts(rule, observation, predicted, index)
                 for rule, index in zip(rules, pick, strict=True)
