@@ -130,10 +130,11 @@ class NearestInstances:
                     low, high = self.readings.get(name, (reading, reading))
                     self.readings[name] = (min(low, reading), max(high, reading))
         self._parts = {
-            action: [(before.features, before.sensors) for before, _ in instances]
+            action: [(frozenset(before.features), before.features, before.sensors) for before, _ in instances]
             for action, instances in self._by_action.items()
         }
-        """Each remembered "before", as its features and sensors, by action."""
+        """Each remembered "before", as its feature names, features and sensors, by action: a "before" whose
+        names differ from a state's in more than the nearest so far is farther, whatever its attributes."""
         self._found: dict[tuple[str, Observation], tuple[int, Instance] | None] = {}
         self._with: dict[tuple[str, str, bool], list[tuple[int, Instance, FeatureState | float]]] = {}
         """The instances of an action that saw a name before and after, with what their "before" saw of it:
@@ -162,10 +163,14 @@ class NearestInstances:
         instances = self._by_action.get(action, ())
         parts = self._parts.get(action, ())
         features, sensors = observation.features, observation.sensors
+        names = features.keys()
         best: tuple[int, Instance] | None = None
         best_distance = math.inf
         for index in range(len(instances) - 1, -1, -1):
-            gap = _distance(features, sensors, *parts[index], best_distance)
+            other_names, other_features, other_sensors = parts[index]
+            if FEATURE_MISMATCH * len(names ^ other_names) >= best_distance:
+                continue
+            gap = _distance(features, sensors, other_features, other_sensors, best_distance)
             if gap < best_distance:
                 best, best_distance = (index, instances[index]), gap
         self._found[key] = best

@@ -97,6 +97,8 @@ MAX_COMBINATIONS = 4
 MAX_OUTCOMES = 8
 """The most forecasts of one action from one observation."""
 
+_UNSEEN = object()
+
 _DEFAULT_STEP = {">": 1, "<": -1, ">=": 0, "<=": 0, "=": 0, "!=": 1}
 
 
@@ -201,7 +203,8 @@ class Forecaster:
         self._most = combinations
         self._by_feature = by_feature
         self._near_effects: dict[tuple[str, int, int], list[_Effect]] = {}
-        self._atom_effects: dict[tuple[str, int, int, int], _Effect] = {}
+        self._atom_effects: dict[tuple[str, int, int, int], _Effect | None] = {}
+        """An atom's effect from a remembered instance, or ``None`` where the atom did not hold on it."""
         self._named: dict[tuple[str, int], frozenset[tuple[str, int]]] = {}
         self._plans: dict[str, tuple[Instance | None, list[list[Prediction]], frozenset[str]]] = {}
         self._effects: dict[str, list[list[_Effect]]] = {}
@@ -322,14 +325,14 @@ class Forecaster:
         chosen = []
         for position, (atom, check, fallback) in enumerate(zip(atoms, checks, effects, strict=True)):
             found = nearest.nearest_for(action, atom.feature, observation)
-            if found is None or not check(*found[1]):
+            if found is None:
                 chosen.append(fallback)
                 continue
             key = (rule.id, way, position, found[0])
-            effect = self._atom_effects.get(key)
-            if effect is None:
-                effect = self._atom_effects[key] = _effect(atom, found[1])
-            chosen.append(effect)
+            effect = self._atom_effects.get(key, _UNSEEN)
+            if effect is _UNSEEN:
+                effect = self._atom_effects[key] = _effect(atom, found[1]) if check(*found[1]) else None
+            chosen.append(fallback if effect is None else effect)
         return chosen
 
     def _carry(
