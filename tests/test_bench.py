@@ -63,6 +63,7 @@ TINY = Sizes(
     demo=DemoSettings(goal_after=6, max_actions=12),
     goal_seeds=(100,),
     goal_actions=66,
+    goal_rooms=1,
 )
 
 BLOCKS = ("machine", "run", "limits")
@@ -203,7 +204,7 @@ def test_the_machine_and_run_blocks(results):
     assert results["run"]["sizes"] == "tiny"
     assert results["run"]["seconds"] > 0 and results["run"]["cpu_seconds"] > 0
     sections = results["run"]["sections"]
-    assert len(sections) == 8 and "planner" in sections
+    assert len(sections) == 9 and "planner" in sections
     assert sum(s["cpu_seconds"] for s in sections.values()) <= results["run"]["cpu_seconds"]
     assert machine()["cores"] == block["cores"]
 
@@ -319,3 +320,9 @@ def test_goal_seeking_runs_set_the_learners_cost_beside_the_worlds(results):
     if results["goals_searches_failed"]:
         assert results["goals_failed_search_step_ms_p90"] >= results["goals_failed_search_step_ms_median"] > 0
     assert {"goals_learner_over_world_median", "goals_failed_search_step_ms_median"} <= set(results["limits"])
+
+
+def test_the_same_runs_from_a_grown_model_hold_its_other_rooms_rules(results):
+    """The runs start from rules learned in another box, whose features never appear in this one."""
+    assert results["goals_grown_rules"] > 0 and results["goals_grown_runs"] == results["goals_runs"]
+    assert results["goals_grown_learner_ms_per_action_median"] > 0

@@ -8,6 +8,12 @@ reports its ``seconds`` and the part of them spent in the world's ``observe`` an
 ``perform`` (``environment_seconds``: physics, rendering, range, perception); the
 rest is the learner's and the planner's. Each step that ran a search which found
 no plan is timed whole (search, action and learning), with the nodes it expanded.
+
+The same runs can start from a model grown in other boxes (:func:`grown_in_rooms`):
+the robot of set A learned in ``rooms`` more boxes, each from its own seed, with
+every feature named after its room (``OBJ1_3``), so that memory holds many times the
+rules one box teaches and none of the other rooms' rules ever applies. What that costs
+a goal-seeking run is what a rule index must make nearly free.
 """
 
 from __future__ import annotations
@@ -17,18 +23,53 @@ import time
 from collections.abc import Sequence
 from typing import Any
 
+from sbl_rules import Rule, WorldModel
+
+from .rooms import Room, room_rules
 from .timing import percentile
 
-__all__ = ["GOAL_AFTER", "measure_goal_runs"]
+__all__ = ["GOAL_AFTER", "grown_in_rooms", "measure_goal_runs"]
 
 GOAL_AFTER = 60
 """Actions of free exploration before the goal scene is assigned."""
 
 
+def grown_in_rooms(rooms: int, actions: int) -> WorldModel:
+    """The rules the robot of set A learns in ``rooms`` other boxes, ``actions`` actions each, as one model.
+
+    Room ``i`` (1 to ``rooms``) is the box from seed ``1000 + i`` seen through
+    :class:`~.rooms.Room`, every feature named with the suffix ``_i``; only rules that
+    require one of their room's features to be present are kept (whole pairs and
+    abstractions), as :mod:`.rooms` builds the symbolic world's large models.
+    """
+    from sbl_engine.experiments.presets import preset as find_preset
+    from sbl_engine.experiments.run import environment_for, robot_significance
+    from sbl_engine.learner import Agent
+
+    chosen = find_preset("A")
+    rules: list[Rule] = []
+    for index in range(1, rooms + 1):
+        robot = environment_for("box", chosen, 1000 + index)
+        agent = Agent(
+            Room(robot, f"_{index}"),  # type: ignore[arg-type]
+            seed=1000 + index,
+            priority=chosen.priority,
+            significance=robot_significance(robot),
+        )
+        agent.run(actions)
+        rules.extend(room_rules(agent.rules, index))
+    return WorldModel(actions=robot.actions, priority=chosen.priority, rules=tuple(rules))
+
+
 def measure_goal_runs(
-    seeds: Sequence[int], max_actions: int = 400, scenes: Sequence[str] | None = None
+    seeds: Sequence[int],
+    max_actions: int = 400,
+    scenes: Sequence[str] | None = None,
+    grown: WorldModel | None = None,
 ) -> dict[str, Any]:
     """Run each seed towards each corner scene and measure its learner's cost per action beside its world's.
+
+    With ``grown`` (:func:`grown_in_rooms`), each run starts from that model's rules.
 
     Returns:
         ``runs`` and ``reached_by_plan``; per run, the medians and 90th percentiles of ``learner_ms_per_action``
@@ -62,7 +103,13 @@ def measure_goal_runs(
                 last[0] = now
 
             result = run_learning(
-                preset="A", seed=seed, max_actions=max_actions, goal=scene, goal_after=GOAL_AFTER, on_step=on_step
+                preset="A",
+                seed=seed,
+                max_actions=max_actions,
+                goal=scene,
+                goal_after=GOAL_AFTER,
+                on_step=on_step,
+                resume=grown,
             )
             actions = max(1, result.actions)
             world = result.environment_seconds * 1e3 / actions

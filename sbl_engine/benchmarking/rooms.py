@@ -26,7 +26,7 @@ from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import Condition, Observation, Op, Rule
 from sbl_rules.walkers import conjuncts
 
-__all__ = ["START", "Room", "Step", "learned_rooms", "model_of", "next_rule_number", "trajectory"]
+__all__ = ["START", "Room", "Step", "learned_rooms", "model_of", "next_rule_number", "room_rules", "trajectory"]
 
 START = (2, 3, 0)
 """The pose of the first room the benchmarks start from."""
@@ -86,7 +86,9 @@ def _whole(candidates: list[Rule]) -> list[Rule]:
         kept = still
 
 
-def _room_rules(room: Iterable[Rule], index: int) -> list[Rule]:
+def room_rules(room: Iterable[Rule], index: int) -> list[Rule]:
+    """The rules of room ``index`` that a model of many rooms keeps: all of room 0's; of another room's, those
+    that require one of its features to be present, their ids prefixed by the room (whole pairs and abstractions)."""
     if index == 0:
         return _whole(list(room))
     return _whole([_in_room(rule, index) for rule in room if _requires_presence(rule)])
@@ -120,7 +122,7 @@ def model_of(rooms: list[tuple[Rule, ...]], size: int) -> list[Rule]:
     for index, room in enumerate(rooms):
         if len(rules) >= size:
             break
-        rules.extend(_take(_room_rules(room, index), size - len(rules)))
+        rules.extend(_take(room_rules(room, index), size - len(rules)))
     return rules
 
 
@@ -138,7 +140,7 @@ def learned_rooms(size: int, steps: int, most: int = 1000) -> list[tuple[Rule, .
         agent = Agent(Room(world, str(index) if index else ""), seed=index)
         agent.run(steps)
         rooms.append(agent.rules)
-        total += len(_room_rules(agent.rules, index))
+        total += len(room_rules(agent.rules, index))
     return rooms
 
 

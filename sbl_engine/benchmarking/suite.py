@@ -36,7 +36,7 @@ from sbl_rules import Rule
 
 from .engine import measure_cycle, measure_selection
 from .files import measure_files, measure_memory, model_for
-from .goals import measure_goal_runs
+from .goals import grown_in_rooms, measure_goal_runs
 from .machine import machine
 from .planner import measure_planner
 from .prover import measure_model, measure_split
@@ -89,6 +89,8 @@ class Sizes:
         demo: the settings of those runs (the demo's own, :data:`.world.DEMO`, but in tests).
         goal_seeds: seeds of the goal-seeking runs (:mod:`.goals`), each run towards the four corner scenes.
         goal_actions: the most actions of each goal-seeking run.
+        goal_rooms: other boxes the grown model of the same runs is learned in, ``room_steps`` actions each
+            (:func:`~.goals.grown_in_rooms`; 9 hold about 10 times the rules of one box); 0: no grown model.
     """
 
     name: str
@@ -108,6 +110,7 @@ class Sizes:
     demo: DemoSettings = DEMO
     goal_seeds: tuple[int, ...] = (100, 101)
     goal_actions: int = 400
+    goal_rooms: int = 9
 
 
 FULL = Sizes(
@@ -146,6 +149,7 @@ QUICK = Sizes(
     demo=DemoSettings(max_actions=DEMO.goal_after + 10),
     goal_seeds=(100,),
     goal_actions=160,
+    goal_rooms=2,
 )
 """``sbl bench --quick``: models up to 1,000 rules (files of 300, rooms of 150 actions, no planning with
 10 rules, which exhausts its budget), 70 actions of one demo run and four goal-seeking runs of 160 actions;
@@ -264,6 +268,14 @@ def _goals(sizes: Sizes) -> dict[str, float]:
     return {f"goals_{name}": value for name, value in found.items()}
 
 
+def _grown_goals(sizes: Sizes) -> dict[str, float]:
+    if not sizes.goal_rooms:
+        return {}
+    grown = grown_in_rooms(sizes.goal_rooms, sizes.room_steps)
+    found = measure_goal_runs(sizes.goal_seeds, sizes.goal_actions, grown=grown)
+    return {"goals_grown_rules": len(grown.rules)} | {f"goals_grown_{name}": value for name, value in found.items()}
+
+
 def limits_met(figures: dict[str, Any]) -> dict[str, dict[str, Any]]:
     """Each limit of :data:`LIMITS` that ``figures`` has: its limit, the figure and whether it is below."""
     return {
@@ -292,6 +304,7 @@ def run_suite(sizes: Sizes = FULL, progress: Progress | None = None) -> dict[str
         ("robot per frame", lambda: _world(sizes)),
         ("learning per action (demo settings)", lambda: _learning(sizes)),
         ("goal-seeking runs (set A, the corner scenes)", lambda: _goals(sizes)),
+        ("the same from a model grown in other boxes", lambda: _grown_goals(sizes)),
     )
     figures: dict[str, Any] = {}
     for name, measure in sections:

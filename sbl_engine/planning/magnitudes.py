@@ -95,9 +95,10 @@ def _distance(
         if other is None:
             total += FEATURE_MISMATCH
             continue
-        total += abs(log((state[0] + 1) / (other[0] + 1))) + (
-            abs(state[1] - other[1]) + abs(state[2] - other[2])
-        ) / _POSITION_SCALE
+        total += (
+            abs(log((state[0] + 1) / (other[0] + 1)))
+            + (abs(state[1] - other[1]) + abs(state[2] - other[2])) / _POSITION_SCALE
+        )
     total += FEATURE_MISMATCH * sum(1 for name in other_features if name not in features)
     for name, reading in sensors.items():
         other_reading = other_sensors.get(name)
