@@ -9,7 +9,10 @@ it has found valid; it must still accept and refuse exactly what the plain
 check does, the first time and every time after. The planner's forecasts
 compile each prediction atom's effect and check once per search and make
 observations from parts already checked; they must forecast what the plain
-formulas did.
+formulas did. The nearest remembered instance is found without re-reading each
+instance and skips those whose features differ more than the nearest so far;
+it must be the instance a plain scan of every one finds, ties to the most recent,
+and its distance the plain sum bit for bit.
 """
 
 import math
@@ -21,6 +24,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sbl_engine.planning import prediction
+from sbl_engine.planning.magnitudes import FEATURE_MISMATCH, NearestInstances, distance, state_distance
 from sbl_engine.robot import Camera, Pose, load_world
 from sbl_engine.robot.geometry import BoxBounds, RayHits, cast_rays, sensor_origin
 from sbl_engine.semantics import attribute, is_present, prediction_holds
@@ -204,3 +208,69 @@ def test_an_observation_from_checked_parts_is_the_checked_observation(observatio
     assert hash(made) == hash(observation)
     assert list(made.features) == list(observation.features)
     assert repr(made) == repr(observation)
+
+
+def plain_distance(first: Observation, second: Observation) -> float:
+    total = 0.0
+    for name, state in first.features.items():
+        other = second.feature(name)
+        total += FEATURE_MISMATCH if other is None else state_distance(state, other)
+    total += FEATURE_MISMATCH * sum(1 for name in second.features if name not in first.features)
+    for name, reading in first.sensors.items():
+        other_reading = second.sensor(name)
+        total += FEATURE_MISMATCH if other_reading is None else abs(reading - other_reading) / 50.0
+    return total
+
+
+def plain_nearest(instances: list, observation: Observation):
+    best, best_distance = None, math.inf
+    for index in range(len(instances) - 1, -1, -1):
+        gap = plain_distance(observation, instances[index][0])
+        if gap < best_distance:
+            best, best_distance = (index, instances[index]), gap
+    return best
+
+
+@given(observations(), observations())
+@settings(max_examples=300, deadline=None)
+def test_distance_is_the_plain_sum_bit_for_bit(first, second) -> None:
+    assert distance(first, second) == plain_distance(first, second)
+    assert distance(first, second, bound=0.5) >= min(0.5, plain_distance(first, second))
+
+
+@given(st.lists(st.tuples(observations(), observations()), min_size=1, max_size=12), observations())
+@settings(max_examples=200, deadline=None)
+def test_the_nearest_instance_is_the_one_a_plain_scan_finds(instances, state) -> None:
+    memory = NearestInstances([(before, "A", after) for before, after in instances])
+    assert memory.nearest("A", state) == plain_nearest(instances, state)
+    assert memory.nearest("B", state) is None
+
+
+@given(st.lists(st.tuples(observations(), observations()), min_size=1, max_size=12), observations())
+@settings(max_examples=200, deadline=None)
+def test_the_nearest_instance_for_a_feature_is_the_one_a_plain_scan_finds(instances, state) -> None:
+    memory = NearestInstances([(before, "A", after) for before, after in instances])
+    for name in state.names():
+        seen = state.feature(name)
+        best, best_distance = None, math.inf
+        for index in range(len(instances) - 1, -1, -1):
+            before, after = instances[index]
+            if seen is not None and name in before.features and name in after.features:
+                gap = state_distance(seen, before.features[name])
+            elif seen is None and name in before.sensors and name in after.sensors:
+                gap = abs(state.sensor(name) - before.sensors[name]) / 50.0
+            else:
+                continue
+            if gap < best_distance:
+                best, best_distance = (index, instances[index]), gap
+        assert memory.nearest_for("A", name, state) == best
+
+
+@given(st.lists(st.integers(1, 4), max_size=5), st.integers(1, 8))
+@settings(max_examples=200, deadline=None)
+def test_the_cheapest_picks_are_the_smallest_sums_in_order(sizes, count) -> None:
+    import itertools
+
+    every = sorted(itertools.product(*(range(size) for size in sizes)), key=lambda pick: (sum(pick), pick))
+    assert list(prediction._cheapest_picks(sizes, count)) == every[:count]
+    assert prediction._cheapest_picks(sizes, count) == prediction._cheapest_picks(list(sizes), count)

@@ -152,8 +152,8 @@ QUICK = Sizes(
     goal_rooms=2,
 )
 """``sbl bench --quick``: models up to 1,000 rules (files of 300, rooms of 150 actions, no planning with
-10 rules, which exhausts its budget), 70 actions of one demo run and four goal-seeking runs of 160 actions;
-a few minutes at most."""
+10 rules, which exhausts its budget), 70 actions of one demo run and four goal-seeking runs of 160 actions,
+alone and from a model grown in two other boxes; a few minutes."""
 
 LIMITS: dict[str, float] = {
     "engine_cycle_ms_median@50_rules": 0.5,

@@ -2,15 +2,16 @@
 
 ::
 
-    sbl bench            # everything, models up to 10,000 rules: a few minutes
-    sbl bench --quick    # models up to 1,000 rules, 70 actions of one demo run: under 30 s
+    sbl bench            # everything, models up to 10,000 rules: 15-30 minutes
+    sbl bench --quick    # models up to 1,000 rules, 70 actions of one demo run, eight short goal runs: minutes
     sbl bench --json     # one JSON object on standard output
 
 It times the learner's cycle and rule selection (indexed against a naive
 scan), the planner, the prover, model files (against PyYAML's C parser and
 emitters) and their memory, the robot per frame, and whole learning cycles
-per action at the demo's settings, and sets each limited figure beside its
-limit. Progress goes to standard error. The JSON keys are documented in
+per action at the demo's settings, and goal-seeking runs (the learner's and
+the planner's cost beside the world's, alone and from a model grown in other
+boxes), and sets each limited figure beside its limit. Progress goes to standard error. The JSON keys are documented in
 :mod:`sbl_engine.benchmarking.suite`: flat figures named with their unit and
 model size, plus the ``machine``, ``run`` and ``limits`` blocks. The exit
 status is 0 whether or not the limits are met: timings depend on the
@@ -38,7 +39,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument(
         "--quick",
         action="store_true",
-        help="models up to 1,000 rules, the first 70 actions of one demo run, four short goal-seeking runs",
+        help="models up to 1,000 rules, the first 70 actions of one demo run, four short goal-seeking runs "
+        "alone and four from a model grown in two other boxes",
     )
     parser.add_argument("--json", action="store_true", help="print one JSON object of every figure")
     parser.set_defaults(handler=bench)

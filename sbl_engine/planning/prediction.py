@@ -49,6 +49,7 @@ Observation({'RedWall': (2400, 160, 70)}, {})
 
 from __future__ import annotations
 
+import functools
 import heapq
 import operator
 from collections.abc import Callable, Iterable, Sequence
@@ -421,7 +422,13 @@ class Forecaster:
         return ((*concrete, extra), predicted, _uncertain(predicted, more_appeared, found))
 
 
-def _cheapest_picks(sizes: list[int], count: int) -> list[tuple[int, ...]]:
+def _cheapest_picks(sizes: list[int], count: int) -> tuple[tuple[int, ...], ...]:
+    """:func:`_choices`, made once for each list of sizes and count."""
+    return _choices(tuple(sizes), count)
+
+
+@functools.lru_cache(maxsize=4096)
+def _choices(sizes: tuple[int, ...], count: int) -> tuple[tuple[int, ...], ...]:
     """The ``count`` choices of one index per slot (slot ``i`` has ``sizes[i]``) with the
     smallest sums, in order of sum then lexicographically, without listing them all."""
     first = tuple(0 for _ in sizes)
@@ -437,7 +444,7 @@ def _cheapest_picks(sizes: list[int], count: int) -> list[tuple[int, ...]]:
                 if nearby not in seen:
                     seen.add(nearby)
                     heapq.heappush(frontier, (total + 1, nearby))
-    return picks
+    return tuple(picks)
 
 
 def _observation(features: dict, sensors: dict) -> Observation:
@@ -477,10 +484,25 @@ def _check(atom: Prediction) -> _Check:
     if op is Op.ABSENT:
         return lambda before, after: not is_present(name, after)
     assert op.relation is not None
-    family, relation, value = op.family, _RELATIONS[op.relation], atom.value
+    relation, value = _RELATIONS[op.relation], atom.value
+    read = _reader(name, op.family)
     if value is None:
-        return lambda before, after: relation(attribute(name, family, after), attribute(name, family, before))
-    return lambda before, after: relation(attribute(name, family, after), value)
+        return lambda before, after: relation(read(after), read(before))
+    return lambda before, after: relation(read(after), value)
+
+
+def _reader(name: str, family: str) -> Callable[[Observation], Value]:
+    """:func:`~sbl_engine.semantics.attribute` of ``name``'s ``family``, its index looked up once."""
+    index, is_size = _INDEX[family], family == "size"
+
+    def read(observation: Observation) -> Value:
+        state = observation.features.get(name)
+        if state is not None:
+            return state[index]  # type: ignore[no-any-return]
+        reading = observation.sensors.get(name) if is_size else None
+        return reading if reading is not None else 0
+
+    return read
 
 
 def _effect(atom: Prediction, instance: Instance | None) -> _Effect:
