@@ -8,10 +8,11 @@
 
 It times the learner's cycle and rule selection (indexed against a naive
 scan), the planner, the prover, model files (against PyYAML's C parser and
-emitters) and their memory, the robot per frame, and whole learning cycles
-per action at the demo's settings, and goal-seeking runs (the learner's and
-the planner's cost beside the world's, alone and from a model grown in other
-boxes), and sets each limited figure beside its limit. Progress goes to standard error. The JSON keys are documented in
+emitters) and their memory, the robot per frame, whole learning cycles per
+action at the demo's settings, and goal-seeking runs (the learner's and the
+planner's cost beside the world's, alone and from a model grown in other
+boxes), and sets each limited figure beside its limit. Progress goes to
+standard error. The JSON keys are documented in
 :mod:`sbl_engine.benchmarking.suite`: flat figures named with their unit and
 model size, plus the ``machine``, ``run`` and ``limits`` blocks. The exit
 status is 0 whether or not the limits are met: timings depend on the
