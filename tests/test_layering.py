@@ -38,3 +38,9 @@ def test_the_gymnasium_adapter_imports_minigrid_only_when_a_minigrid_world_is_ma
     loaded = _modules_after("import sbl_engine.gym")
     assert "gymnasium" in loaded and "sbl_engine.learner" in loaded
     assert not {m for m in loaded if m.split(".")[0] == "minigrid" or m.startswith("sbl_engine.robot")}
+
+
+def test_the_gymnasium_adapter_imports_miniworld_and_its_opengl_only_when_a_miniworld_world_is_made():
+    loaded = _modules_after("import sbl_engine.gym")
+    assert "sbl_engine.gym.miniworld_view" in loaded
+    assert not {m for m in loaded if m.split(".")[0] in ("miniworld", "pyglet")}

@@ -6,6 +6,7 @@
     sbl learn --settings mine.yaml --out box.yaml
     sbl learn --resume box.yaml --max-actions 800
     sbl learn --world minigrid:MiniGrid-Empty-8x8-v0 --goal '(Reward, >, 0)' --max-actions 1500
+    sbl learn --world miniworld:MiniWorld-OneRoom-v0 --goal '(Reward, >, 0)' --max-actions 1500
 
 The robot starts at a random pose drawn from ``--seed`` and learns with one of
 Table 1's presets (``A``-``H``) and the settings of ``--settings`` (any subset
@@ -69,7 +70,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     world.add_argument(
         "--world",
         metavar="W",
-        help="world name or file: box, box-quiet, grid, grid-observed, minigrid:ENV_ID, ... (default: box)",
+        help="world name or file: box, box-quiet, grid, grid-observed, minigrid:ENV_ID, miniworld:ENV_ID, ... "
+        "(default: box)",
     )
     world.add_argument(
         "--preset", type=str.upper, choices=tuple(PRESETS), metavar="P", help="Table 1's set A-H (default: A)"
@@ -166,8 +168,8 @@ def _learn_symbolic(args: argparse.Namespace, trace: Callable[[Event], None] | N
 
 
 def _learn_gym(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> int:
-    """``sbl learn`` in a Gymnasium world (``minigrid:ENV_ID``, ``gym:ENV_ID``): a goal clause such as
-    ``(Reward, >, 0)``, a seed, a life, a model and a trace."""
+    """``sbl learn`` in a Gymnasium world (``minigrid:ENV_ID``, ``miniworld:ENV_ID``, ``gym:ENV_ID``): a goal
+    clause such as ``(Reward, >, 0)``, a seed, a life, a model and a trace."""
     from sbl_engine.gym import run_gym
     from sbl_engine.reporting import ProgressPrinter
     from sbl_rules.io.formats import save_model
@@ -217,7 +219,8 @@ def _check_world(world: str, symbolic: Iterable[str]) -> None:
     try:
         find_world(world)
     except RobotError as error:
-        raise SblError(f"{error}; symbolic: {', '.join(symbolic)}; Gymnasium: minigrid:ENV_ID, gym:ENV_ID") from None
+        gym = "minigrid:ENV_ID, miniworld:ENV_ID, gym:ENV_ID"
+        raise SblError(f"{error}; symbolic: {', '.join(symbolic)}; Gymnasium: {gym}") from None
 
 
 def _learn(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> int:

@@ -102,7 +102,9 @@ def run_gym(
     target = parse_condition(goal, source="<goal>") if isinstance(goal, str) else goal
     world = gym_world(spec, seed, actions=actions)
     environment = TimedEnvironment(world)
-    extra = {"priority": world.priority} if world.priority is not None else {}
+    extra: dict[str, object] = {"priority": world.priority} if world.priority is not None else {}
+    if world.significance is not None:
+        extra["significance"] = world.significance
     agent = Agent(environment, seed=seed, world=spec, settings=settings, **extra)  # type: ignore[arg-type]
     plan_lengths: list[int] = []
     reached: list[GoalReached] = []

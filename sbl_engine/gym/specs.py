@@ -1,8 +1,11 @@
-"""Worlds named by a spec string ``FAMILY:ENV_ID``: ``minigrid:MiniGrid-Empty-8x8-v0``, ``gym:CartPole-v1``.
+"""Worlds named by a spec string ``FAMILY:ENV_ID``: ``minigrid:MiniGrid-Empty-8x8-v0``, ``gym:CartPole-v1``,
+``miniworld:MiniWorld-OneRoom-v0``.
 
 The family says how the environment's observations are perceived:
 
 * ``minigrid``: a MiniGrid environment through the grid view's perceptor (:func:`~.minigrid_world.minigrid_world`);
+* ``miniworld``: a MiniWorld environment through the camera frame's perceptor
+  (:func:`~.miniworld_world.miniworld_world`);
 * ``gym``: any registered environment whose observations are flat numeric vectors (a one-dimensional
   ``Box`` space) or numbers (a ``Discrete`` space), one sensor per component
   (:class:`~.perceptor.VectorPerceptor`).
@@ -17,12 +20,13 @@ from gymnasium import spaces
 from .errors import GymError
 from .making import make
 from .minigrid_world import minigrid_world
+from .miniworld_world import miniworld_world
 from .perceptor import VectorPerceptor
 from .world import GymWorld
 
 __all__ = ["FAMILIES", "gym_world", "is_gym_spec"]
 
-FAMILIES = ("minigrid", "gym")
+FAMILIES = ("minigrid", "miniworld", "gym")
 """The families of spec strings."""
 
 
@@ -45,6 +49,8 @@ def gym_world(spec: str, seed: int | None = 0, *, actions: Sequence[str] | None 
         raise GymError(f"world {spec!r}: expected FAMILY:ENV_ID with a family among {', '.join(FAMILIES)}")
     if family == "minigrid":
         return minigrid_world(env_id, seed, actions=actions)
+    if family == "miniworld":
+        return miniworld_world(env_id, seed, actions=actions)
     env = make(env_id, spec)
     space = env.observation_space
     if not isinstance(space, spaces.Discrete) and not (isinstance(space, spaces.Box) and len(space.shape) == 1):

@@ -48,6 +48,7 @@ from typing import Any
 
 import gymnasium
 
+from sbl_engine.learner.surprise import Significance
 from sbl_rules import ModelError, Observation
 from sbl_rules.ops import Op
 
@@ -85,6 +86,8 @@ class GymWorld:
             and :data:`TRUNCATED` (1 or 0).
         priority: the comparison operators the perceptor's features call for, highest first, for the
             learner's surprise analysis; ``None``: the learner's own (the paper's, for a camera).
+        significance: the smallest differences of the perceptor's readings the learner should notice (a
+            camera's jitter is no change); ``None``: every difference.
 
     Raises:
         GymError: the action space is not discrete, a label is unusable or unknown.
@@ -100,6 +103,7 @@ class GymWorld:
         labels: Sequence[str] | None = None,
         endings: bool = True,
         priority: Sequence[Op] | None = None,
+        significance: Significance | None = None,
     ) -> None:
         space = discrete_space(env)
         every = env_labels(env) if labels is None else checked_labels(labels, int(space.n))
@@ -110,6 +114,8 @@ class GymWorld:
         self.endings = endings
         self.priority = tuple(priority) if priority is not None else None
         """The operator priority the world's features call for, or ``None``."""
+        self.significance = significance
+        """The smallest differences the world's readings call for the learner to notice, or ``None``."""
         self._labels = tuple(every[i] for i in offered)
         self._index = {every[i]: int(space.start) + i for i in offered}
         self._episodes = 0
