@@ -63,7 +63,7 @@ def panel(frame: np.ndarray, labels: np.ndarray, caption: str, scale: int) -> np
     both = np.concatenate([frame, classes_image(labels)], axis=1)
     big = cv2.resize(both, None, fx=scale, fy=scale, interpolation=cv2.INTER_NEAREST)
     strip = np.full((_CAPTION, big.shape[1], 3), 255, dtype=np.uint8)
-    cv2.putText(strip, caption, (6, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
+    cv2.putText(strip, caption, (6, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1, cv2.LINE_AA)
     return np.concatenate([big, strip], axis=0)
 
 
@@ -88,7 +88,7 @@ def record(
         frame = np.asarray(world.last_observation)
         reward = world.observe().sensor(REWARD)
         last = chosen[-1]
-        caption = f"{env_id} seed {seed}  action {step + 1}: {last.action} ({last.source})  reward {reward:.2f}"
+        caption = f"seed {seed}, action {step + 1}: {last.action} ({last.source}), Reward {reward:.2f}"
         panels.append(panel(frame, perceptor.classify(frame), caption, scale))  # type: ignore[attr-defined]
         del panels[:-frames]
     outcome = {"actions": agent.counters.actions, "reached_by_plan": bool(reached and reached[-1].by_plan)}
