@@ -1,0 +1,157 @@
+"""The comparison's report: its JSON, its summary per environment and method, its Markdown, its atomic save.
+
+A report is ``{"settings": {...}, "runs": [...]}``: one run per environment, method and seed, each with
+the figures of :func:`.sb3.train` or :func:`.sbl.sbl_run` and its ``env``, ``method`` and ``seed``. The
+summary is made again from the runs whenever it is rendered. A count that was not reached within the
+budget is taken at the steps the learner performed: a mean over such runs is a lower bound, marked
+``≥``. A ratio is the RL learner's mean steps over SBL's: ``≥`` when only the RL learner has runs
+not reached, ``≤`` when only SBL has, ``?`` when both have.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import statistics
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+__all__ = ["METHODS", "Stat", "load", "markdown", "ratio", "save", "stat", "summarise"]
+
+METHODS = ("sbl", "ppo", "dqn")
+"""The methods in the order the table lists them."""
+
+_NAMES = {"sbl": "SBL", "ppo": "PPO", "dqn": "DQN"}
+
+
+@dataclass(frozen=True)
+class Stat:
+    """One count over the seeds: how many reached it, the median of those, the mean with the rest at their steps."""
+
+    reached: int
+    seeds: int
+    median: float | None
+    mean: float | None
+
+    @property
+    def censored(self) -> bool:
+        """Whether some seed did not reach the count (the mean is then a lower bound)."""
+        return self.reached < self.seeds
+
+    def cell(self) -> str:
+        """``reached/seeds, median m, mean x`` as a table cell (``—`` when nothing was counted)."""
+        if self.seeds == 0 or self.mean is None:
+            return "—"
+        median = "—" if self.median is None else _number(self.median)
+        mark = "≥" if self.censored else ""
+        return f"{self.reached}/{self.seeds}: median {median}, mean {mark}{_number(self.mean)}"
+
+
+def stat(runs: list[dict[str, Any]], key: str) -> Stat:
+    """The count ``key`` over ``runs``; a run that did not reach it counts at its ``steps``. A run whose ``key``
+    is absent (the box world's rate for SBL) is left out, and with it every run when none has it."""
+    counted = [run for run in runs if key in run and not (key == "rate_reached" and run.get("episodes") is None)]
+    if not counted:
+        return Stat(0, 0, None, None)
+    hits = [float(run[key]) for run in counted if run[key] is not None]
+    values = [float(run[key]) if run[key] is not None else float(run["steps"]) for run in counted]
+    return Stat(len(hits), len(counted), statistics.median(hits) if hits else None, statistics.fmean(values))
+
+
+def ratio(rl: Stat, sbl: Stat) -> str:
+    """The RL learner's mean over SBL's, marked for runs not reached (see the module docstring)."""
+    if rl.mean is None or sbl.mean is None or sbl.mean == 0:
+        return "—"
+    mark = {(False, False): "", (True, False): "≥", (False, True): "≤", (True, True): "? "}[(rl.censored, sbl.censored)]
+    return f"{mark}{rl.mean / sbl.mean:.3g}"
+
+
+def summarise(report: dict[str, Any]) -> list[dict[str, Any]]:
+    """One row per environment and method that has runs: its counts, wall time and ratios to SBL."""
+    runs = report["runs"]
+    rows: list[dict[str, Any]] = []
+    for env in dict.fromkeys(run["env"] for run in runs):
+        here = [run for run in runs if run["env"] == env]
+        sbl = [run for run in here if run["method"] == "sbl"]
+        sbl_first, sbl_rate = stat(sbl, "first_by_plan"), stat(sbl, "rate_reached")
+        for method in METHODS:
+            mine = sorted((run for run in here if run["method"] == method), key=lambda run: run["seed"])
+            if not mine:
+                continue
+            first, rate = stat(mine, "first_success"), stat(mine, "rate_reached")
+            rows.append(
+                {
+                    "env": env,
+                    "method": method,
+                    "seeds": [run["seed"] for run in mine],
+                    "first_success": first,
+                    "first_by_plan": stat(mine, "first_by_plan") if method == "sbl" else None,
+                    "rate_reached": rate,
+                    "seconds": statistics.fmean(float(run["seconds"]) for run in mine),
+                    "first_ratio": ratio(first, sbl_first) if method != "sbl" and sbl else "—",
+                    "rate_ratio": ratio(rate, sbl_rate) if method != "sbl" and sbl else "—",
+                }
+            )
+    return rows
+
+
+def markdown(report: dict[str, Any]) -> str:
+    """The report's table in Markdown, with the settings it was made with."""
+    settings = report["settings"]
+    lines = [
+        f"Seeds {_seeds(settings['seeds'])}; RL budget {settings['budget']:,} environment steps, SBL budget "
+        f"{settings['sbl_budget']:,} actions; success rate {settings['rate']:.0%} over the last "
+        f"{settings['window']} episodes.",
+        "",
+        "| Environment | Method | First success (steps) | First by plan (steps) | "
+        f"{settings['rate']:.0%} over {settings['window']} episodes (steps) | Wall time (s, mean) | "
+        "Ratio RL/SBL, first success | Ratio RL/SBL, rate |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for row in summarise(report):
+        by_plan = row["first_by_plan"].cell() if row["first_by_plan"] is not None else "—"
+        lines.append(
+            f"| {row['env']} | {_NAMES[row['method']]} | {row['first_success'].cell()} | {by_plan} | "
+            f"{row['rate_reached'].cell()} | {row['seconds']:.1f} | {row['first_ratio']} | {row['rate_ratio']} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def save(report: dict[str, Any], path: str | Path) -> None:
+    """Write ``report`` as JSON to ``path`` atomically: a reader sees the old file or the new, never a part."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as out:
+            json.dump(report, out, indent=1)
+            out.write("\n")
+        os.replace(temporary, target)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+
+
+def load(path: str | Path) -> dict[str, Any]:
+    """A report saved by :func:`save`.
+
+    Raises:
+        OSError: the file cannot be read.
+        ValueError: it is not JSON, or not a report (no ``settings`` and ``runs``).
+    """
+    data = json.loads(Path(path).read_text(encoding="utf-8"))
+    if not isinstance(data, dict) or "settings" not in data or "runs" not in data:
+        raise ValueError(f"{path} is not a report of benchmarks/rl_baselines.py (no settings and runs)")
+    return data
+
+
+def _number(value: float) -> str:
+    return f"{value:,.0f}" if value >= 100 else f"{value:.3g}"
+
+
+def _seeds(seeds: list[int]) -> str:
+    if seeds and seeds == list(range(seeds[0], seeds[0] + len(seeds))):
+        return f"{seeds[0]}-{seeds[-1]}" if len(seeds) > 1 else str(seeds[0])
+    return ", ".join(map(str, seeds))
