@@ -107,6 +107,7 @@ def _run(method, seed, first, rate, steps, **extra):
         "rate_reached": rate,
         "steps": steps,
         "episodes": 30,
+        "successes": 20,
         "seconds": 2.0,
         "curve": [[100, 0.5], [steps, 0.8]],
         **extra,
@@ -151,9 +152,9 @@ def test_a_ratio_is_marked_by_which_side_has_runs_not_reached():
 def test_the_summary_and_the_markdown_compare_each_rl_learner_with_sbl():
     rows = summarise(REPORT)
     assert [row["method"] for row in rows] == ["sbl", "ppo"]
-    assert rows[1]["first_ratio"] == "≤5.71" and rows[1]["rate_ratio"] == "≤7"
+    assert rows[1]["first_ratio"] == "26.7" and rows[1]["rate_ratio"] == "≤7"
     text = markdown(REPORT)
-    assert "| E | PPO | 2/2: median 400, mean 400 | — | 2/2: median 700, mean 700 | 2.0 | ≤5.71 | ≤7 |" in text
+    assert "| E | PPO | 2/2: median 400, mean 400 | — | 2/2: median 700, mean 700 | 40/60 | 2.0 | 26.7 | ≤7 |" in text
     assert text.startswith("Seeds 0-1; RL budget 1,000 environment steps, SBL budget 100 actions")
 
 

@@ -1,8 +1,11 @@
 """The report's learning curves as a PNG, drawn with OpenCV (the project has no plotting library).
 
-One panel per environment: the success rate over the last 20 episodes (y) against the environment
-steps (x, logarithmic), one thin line per seed and method, SBL's points as dots (a life of few
-episodes has few), and the rate to reach as a dashed line.
+Two panels per environment. The first shows each seed's environment steps to each count (first
+success, SBL's first success by plan, 80 % over the window) as a dot on a logarithmic axis, hollow
+at the steps performed when the count was not reached. The second shows the learning curves: the
+success rate over the last 20 episodes (y) against the steps (x, logarithmic), one thin line per
+seed and method (SBL's as dots), from the first full window on, and the rate to reach as a dashed
+line. A life whose window never filled has no curve.
 """
 
 from __future__ import annotations
@@ -61,7 +64,7 @@ def _panel(env: str, runs: list[dict[str, Any]], settings: dict[str, Any]) -> np
                 cv2.circle(image, point, 3, colour, -1, cv2.LINE_AA)
         elif len(points) > 1:
             cv2.polylines(image, [np.array(points, np.int32)], False, colour, 1, cv2.LINE_AA)
-    cv2.putText(image, env, (left, top - 14), _FONT, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
+    cv2.putText(image, f"{env}: success over the window", (left, top - 14), _FONT, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
     legend = right - 60 * len(METHODS)
     for index, method in enumerate(METHODS):
         x = legend + 60 * index
@@ -72,14 +75,71 @@ def _panel(env: str, runs: list[dict[str, Any]], settings: dict[str, Any]) -> np
     return image
 
 
+_COUNTS = (
+    ("first_success", "first success", False),
+    ("first_by_plan", "first by plan", False),
+    ("rate_reached", "80 % reached", True),
+)
+
+
+def _strip(env: str, runs: list[dict[str, Any]], settings: dict[str, Any]) -> np.ndarray:
+    """Each seed's steps to each count as a dot on a logarithmic axis, a hollow dot at its steps when not reached."""
+    rows = [
+        (method, key, label)
+        for method in METHODS
+        for key, label, _ in _COUNTS
+        if any(run["method"] == method and key in run for run in runs)
+    ]
+    height = _TOP + 26 * max(1, len(rows)) + _BOTTOM
+    image = np.full((height, _WIDTH, 3), 255, np.uint8)
+    left, right, top, bottom = _LEFT + 90, _WIDTH - _RIGHT, _TOP, height - _BOTTOM
+    low, high = 1.0, math.log10(max(int(settings["budget"]), *(int(run["steps"]) for run in runs), 10))
+
+    def x_at(steps: float) -> int:
+        return round(left + (math.log10(max(steps, 10)) - low) / (high - low) * (right - left))
+
+    cv2.rectangle(image, (left, top), (right, bottom), (0, 0, 0), 1)
+    for tick in range(1, math.floor(high) + 1):
+        x = x_at(10**tick)
+        cv2.line(image, (x, top), (x, bottom), (225, 225, 225), 1)
+        cv2.putText(image, f"1e{tick}", (x - 14, bottom + 20), _FONT, 0.4, (0, 0, 0), 1, cv2.LINE_AA)
+    for index, (method, key, label) in enumerate(rows):
+        y = top + 13 + 26 * index
+        colour = COLOURS[method]
+        cv2.putText(image, f"{_NAMES[method]} {label}", (8, y + 4), _FONT, 0.42, (0, 0, 0), 1, cv2.LINE_AA)
+        for run in runs:
+            if run["method"] != method or key not in run:
+                continue
+            if key == "rate_reached" and run.get("episodes") is None:
+                continue
+            reached = run[key] is not None
+            point = (x_at(float(run[key] if reached else run["steps"])), y)
+            cv2.circle(image, point, 5, colour, -1 if reached else 1, cv2.LINE_AA)
+    cv2.putText(
+        image,
+        f"{env}: steps to each count, one dot a seed (hollow: not reached, at the steps performed)",
+        (8, top - 14),
+        _FONT,
+        0.45,
+        (0, 0, 0),
+        1,
+        cv2.LINE_AA,
+    )
+    cv2.putText(image, "environment steps (log)", (left, height - 12), _FONT, 0.42, (0, 0, 0), 1, cv2.LINE_AA)
+    return image
+
+
 def plot(report: dict[str, Any], path: str | Path) -> None:
-    """Draw ``report``'s learning curves to the PNG ``path``, one panel per environment, stacked.
+    """Draw ``report`` to the PNG ``path``: for each environment its counts per seed, then its learning curves.
 
     Raises:
         OSError: the image cannot be written.
     """
     envs = list(dict.fromkeys(run["env"] for run in report["runs"])) or list(report["settings"]["envs"])
-    panels = [_panel(env, [run for run in report["runs"] if run["env"] == env], report["settings"]) for env in envs]
+    panels = []
+    for env in envs:
+        runs = [run for run in report["runs"] if run["env"] == env]
+        panels += [_strip(env, runs, report["settings"]), _panel(env, runs, report["settings"])]
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
     if not cv2.imwrite(str(target), np.vstack(panels)):

@@ -5,7 +5,9 @@ the figures of :func:`.sb3.train` or :func:`.sbl.sbl_run` and its ``env``, ``met
 summary is made again from the runs whenever it is rendered. A count that was not reached within the
 budget is taken at the steps the learner performed: a mean over such runs is a lower bound, marked
 ``≥``. A ratio is the RL learner's mean steps over SBL's: ``≥`` when only the RL learner has runs
-not reached, ``≤`` when only SBL has, ``?`` when both have.
+not reached, ``≤`` when only SBL has, ``?`` when both have. The first successes compared are by any
+means for both (an RL learner's first success comes from its exploration, as SBL's may); SBL's first
+success by plan has a column of its own.
 """
 
 from __future__ import annotations
@@ -75,7 +77,7 @@ def summarise(report: dict[str, Any]) -> list[dict[str, Any]]:
     for env in dict.fromkeys(run["env"] for run in runs):
         here = [run for run in runs if run["env"] == env]
         sbl = [run for run in here if run["method"] == "sbl"]
-        sbl_first, sbl_rate = stat(sbl, "first_by_plan"), stat(sbl, "rate_reached")
+        sbl_first, sbl_rate = stat(sbl, "first_success"), stat(sbl, "rate_reached")
         for method in METHODS:
             mine = sorted((run for run in here if run["method"] == method), key=lambda run: run["seed"])
             if not mine:
@@ -89,6 +91,7 @@ def summarise(report: dict[str, Any]) -> list[dict[str, Any]]:
                     "first_success": first,
                     "first_by_plan": stat(mine, "first_by_plan") if method == "sbl" else None,
                     "rate_reached": rate,
+                    "won": _won(mine),
                     "seconds": statistics.fmean(float(run["seconds"]) for run in mine),
                     "first_ratio": ratio(first, sbl_first) if method != "sbl" and sbl else "—",
                     "rate_ratio": ratio(rate, sbl_rate) if method != "sbl" and sbl else "—",
@@ -100,21 +103,23 @@ def summarise(report: dict[str, Any]) -> list[dict[str, Any]]:
 def markdown(report: dict[str, Any]) -> str:
     """The report's table in Markdown, with the settings it was made with."""
     settings = report["settings"]
+    seeds = _seeds(sorted({run["seed"] for run in report["runs"]}))
     lines = [
-        f"Seeds {_seeds(settings['seeds'])}; RL budget {settings['budget']:,} environment steps, SBL budget "
+        f"Seeds {seeds}; RL budget {settings['budget']:,} environment steps, SBL budget "
         f"{settings['sbl_budget']:,} actions; success rate {settings['rate']:.0%} over the last "
         f"{settings['window']} episodes.",
         "",
         "| Environment | Method | First success (steps) | First by plan (steps) | "
-        f"{settings['rate']:.0%} over {settings['window']} episodes (steps) | Wall time (s, mean) | "
+        f"{settings['rate']:.0%} over {settings['window']} episodes (steps) | Episodes won | Wall time (s, mean) | "
         "Ratio RL/SBL, first success | Ratio RL/SBL, rate |",
-        "|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for row in summarise(report):
         by_plan = row["first_by_plan"].cell() if row["first_by_plan"] is not None else "—"
         lines.append(
             f"| {row['env']} | {_NAMES[row['method']]} | {row['first_success'].cell()} | {by_plan} | "
-            f"{row['rate_reached'].cell()} | {row['seconds']:.1f} | {row['first_ratio']} | {row['rate_ratio']} |"
+            f"{row['rate_reached'].cell()} | {row['won']} | {row['seconds']:.1f} | "
+            f"{row['first_ratio']} | {row['rate_ratio']} |"
         )
     return "\n".join(lines) + "\n"
 
@@ -145,6 +150,14 @@ def load(path: str | Path) -> dict[str, Any]:
     if not isinstance(data, dict) or "settings" not in data or "runs" not in data:
         raise ValueError(f"{path} is not a report of benchmarks/rl_baselines.py (no settings and runs)")
     return data
+
+
+def _won(runs: list[dict[str, Any]]) -> str:
+    """Episodes won of those ended, over all the runs (``—`` where the life has no episodes)."""
+    ended = [run for run in runs if run.get("episodes") is not None]
+    if not ended:
+        return "—"
+    return f"{sum(int(run['successes']) for run in ended):,}/{sum(int(run['episodes']) for run in ended):,}"
 
 
 def _number(value: float) -> str:
