@@ -31,7 +31,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.rl.envs import ENVS, env_spec
+from benchmarks.rl.envs import DEFAULT_ENVS, ENVS, env_spec
 from benchmarks.rl.plot import plot
 from benchmarks.rl.report import METHODS, load, markdown, save
 from benchmarks.rl.sb3 import INSTALL, missing_rl, train
@@ -65,7 +65,9 @@ def _parser() -> argparse.ArgumentParser:
         "--budget", type=int, default=100_000, help="the RL learners' environment steps (default 100000)"
     )
     parser.add_argument("--sbl-budget", type=int, default=1500, help="SBL's actions (default 1500)")
-    parser.add_argument("--envs", default=",".join(spec.name for spec in ENVS), help="environments, comma-separated")
+    parser.add_argument(
+        "--envs", default=",".join(spec.name for spec in DEFAULT_ENVS), help="environments, comma-separated"
+    )
     parser.add_argument("--algos", default=",".join(METHODS), help="methods among sbl, ppo, dqn (default all)")
     parser.add_argument("--quick", action="store_true", help="one seed, tiny budgets, Empty-8x8: a smoke test")
     parser.add_argument("--json", action="store_true", help="print the report as JSON instead of Markdown")

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks import rl_baselines
-from benchmarks.rl.envs import ENVS, EnvSpec, env_spec
+from benchmarks.rl.envs import ENVS, env_spec
 from benchmarks.rl.report import load, markdown, ratio, save, stat, summarise
 from benchmarks.rl.sb3 import _succeeded, train
 from benchmarks.rl.sbl import sbl_run
@@ -21,7 +21,7 @@ from benchmarks.rl.window import SuccessWindow, thinned
 
 ROOT = Path(__file__).resolve().parents[1]
 
-EMPTY_5 = EnvSpec("MiniGrid-Empty-5x5-v0", "minigrid", "MiniGrid-Empty-5x5-v0")
+EMPTY_5 = env_spec("MiniGrid-Empty-5x5-v0")
 """A small MiniGrid world whose first episode SBL wins by exploration within 20 steps (seed 0)."""
 
 

@@ -1,6 +1,7 @@
 """The environments of the comparison, by name, as the RL learners and SBL meet them.
 
-* ``MiniGrid-Empty-8x8-v0`` and ``MiniGrid-DoorKey-5x5-v0``: for PPO and DQN the MiniGrid environment with
+* ``MiniGrid-Empty-8x8-v0`` and ``MiniGrid-DoorKey-5x5-v0`` (and ``MiniGrid-Empty-5x5-v0``, a check of the
+  counting where every learner succeeds often): for PPO and DQN the MiniGrid environment with
   ``minigrid.wrappers.FlatObsWrapper`` (the grid view and the mission as one flat vector, as the RL Zoo
   does for MiniGrid); MiniGrid's own time limit (``max_steps``) ends an episode unsolved. SBL gets the
   world ``minigrid:ENV_ID`` (:func:`sbl_engine.gym.gym_world`) and the goal ``(Reward, >, 0)``.
@@ -23,7 +24,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-__all__ = ["BOX_EPISODE", "ENVS", "EnvSpec", "SmallImage", "env_spec", "rl_env"]
+__all__ = ["BOX_EPISODE", "DEFAULT_ENVS", "ENVS", "EnvSpec", "SmallImage", "env_spec", "rl_env"]
 
 BOX_EPISODE = 100
 """The steps after which an RL learner's episode in the box world is cut (truncated)."""
@@ -56,8 +57,13 @@ ENVS = (
     EnvSpec("MiniGrid-Empty-8x8-v0", "minigrid", "MiniGrid-Empty-8x8-v0"),
     EnvSpec("MiniGrid-DoorKey-5x5-v0", "minigrid", "MiniGrid-DoorKey-5x5-v0"),
     EnvSpec("BoxWorld-red-blue", "box", "red-blue"),
+    EnvSpec("MiniGrid-Empty-5x5-v0", "minigrid", "MiniGrid-Empty-5x5-v0"),
 )
 """The environments, in the order they are run."""
+
+DEFAULT_ENVS = ENVS[:3]
+"""The environments run unless others are named: the comparison's. ``MiniGrid-Empty-5x5-v0``, small enough for
+every learner to succeed often, checks the counting end to end."""
 
 
 def env_spec(name: str) -> EnvSpec:
