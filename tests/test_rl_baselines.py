@@ -156,6 +156,8 @@ def test_the_summary_and_the_markdown_compare_each_rl_learner_with_sbl():
     text = markdown(REPORT)
     assert "| E | PPO | 2/2: median 400, mean 400 | — | 2/2: median 700, mean 700 | 40/60 | 2.0 | 26.7 | ≤7 |" in text
     assert text.startswith("Seeds 0-1; RL budget 1,000 environment steps, SBL budget 100 actions")
+    assert "| Seed | SBL first | SBL by plan | SBL 80 % | PPO first | PPO 80 % |" in text
+    assert "| 1 | 20 | 100! | 100! | 500 | 600 |" in text
 
 
 def test_a_report_is_saved_atomically_and_loads_back(tmp_path):

@@ -121,7 +121,39 @@ def markdown(report: dict[str, Any]) -> str:
             f"{row['rate_reached'].cell()} | {row['won']} | {row['seconds']:.1f} | "
             f"{row['first_ratio']} | {row['rate_ratio']} |"
         )
-    return "\n".join(lines) + "\n"
+    return "\n".join([*lines, *_per_seed(report)]) + "\n"
+
+
+def _per_seed(report: dict[str, Any]) -> list[str]:
+    """A table per environment: each seed's steps to each count, ``!`` after the steps performed when not reached."""
+    lines: list[str] = []
+    runs = report["runs"]
+    for env in dict.fromkeys(run["env"] for run in runs):
+        here = {(run["method"], run["seed"]): run for run in runs if run["env"] == env}
+        methods = [method for method in METHODS if any(key[0] == method for key in here)]
+        header = [f"{_NAMES[m]} {count}" for m in methods for count in _SEED_COUNTS[m]]
+        lines += ["", f"{env}, per seed (`!`: not reached, at the steps performed):", ""]
+        lines += ["| Seed | " + " | ".join(header) + " |", "|---" * (len(header) + 1) + "|"]
+        for seed in sorted({key[1] for key in here}):
+            cells = []
+            for method in methods:
+                run = here.get((method, seed))
+                for count in _SEED_COUNTS[method]:
+                    cells.append(_seed_cell(run, _SEED_KEYS[count]))
+            lines.append(f"| {seed} | " + " | ".join(cells) + " |")
+    return lines
+
+
+_SEED_COUNTS = {"sbl": ("first", "by plan", "80 %"), "ppo": ("first", "80 %"), "dqn": ("first", "80 %")}
+_SEED_KEYS = {"first": "first_success", "by plan": "first_by_plan", "80 %": "rate_reached"}
+
+
+def _seed_cell(run: dict[str, Any] | None, key: str) -> str:
+    if run is None:
+        return ""
+    if key == "rate_reached" and run.get("episodes") is None:
+        return "—"
+    return f"{run[key]:,}" if run.get(key) is not None else f"{run['steps']:,}!"
 
 
 def save(report: dict[str, Any], path: str | Path) -> None:
