@@ -14,7 +14,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks import rl_baselines
 from benchmarks.rl.envs import ENVS, env_spec
-from benchmarks.rl.report import load, markdown, ratio, save, stat, summarise
+from benchmarks.rl.report import load, markdown, paired, ratio, save, stat, summarise
 from benchmarks.rl.sb3 import _succeeded, train
 from benchmarks.rl.sbl import sbl_run
 from benchmarks.rl.window import SuccessWindow, thinned
@@ -153,11 +153,21 @@ def test_the_summary_and_the_markdown_compare_each_rl_learner_with_sbl():
     rows = summarise(REPORT)
     assert [row["method"] for row in rows] == ["sbl", "ppo"]
     assert rows[1]["first_ratio"] == "26.7" and rows[1]["rate_ratio"] == "≤7"
+    assert rows[1]["paired_ratio"] == "—" and rows[0]["paired_ratio"] == "—"
     text = markdown(REPORT)
-    assert "| E | PPO | 2/2: median 400, mean 400 | — | 2/2: median 700, mean 700 | 40/60 | 2.0 | 26.7 | ≤7 |" in text
+    assert (
+        "| E | PPO | 2/2: median 400, mean 400 | — | 2/2: median 700, mean 700 | 40/60 | 2.0 | 26.7 | ≤7 | — |" in text
+    )
     assert text.startswith("Seeds 0-1; RL budget 1,000 environment steps, SBL budget 100 actions")
     assert "| Seed | SBL first | SBL by plan | SBL 80 % | PPO first | PPO 80 % |" in text
     assert "| 1 | 20 | 100! | 100! | 500 | 600 |" in text
+
+
+def test_the_seed_by_seed_ratio_takes_the_median_over_the_seeds_both_reached():
+    sbl = [_run("sbl", 0, 10, 100, 100), _run("sbl", 1, 10, None, 100), _run("sbl", 2, 10, 50, 100)]
+    ppo = [_run("ppo", 0, 10, 1000, 1000), _run("ppo", 1, 10, 500, 500), _run("ppo", 2, 10, 400, 400)]
+    assert paired(ppo, sbl, "rate_reached") == "9 (median of 2)"
+    assert paired(ppo[1:2], sbl, "rate_reached") == "—"
 
 
 def test_a_report_is_saved_atomically_and_loads_back(tmp_path):

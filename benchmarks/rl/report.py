@@ -5,7 +5,8 @@ the figures of :func:`.sb3.train` or :func:`.sbl.sbl_run` and its ``env``, ``met
 summary is made again from the runs whenever it is rendered. A count that was not reached within the
 budget is taken at the steps the learner performed: a mean over such runs is a lower bound, marked
 ``≥``. A ratio is the RL learner's mean steps over SBL's: ``≥`` when only the RL learner has runs
-not reached, ``≤`` when only SBL has, ``?`` when both have. The first successes compared are by any
+not reached, ``≤`` when only SBL has, ``?`` when both have. Seed by seed, the ratio is also given over the seeds where
+both reached the rate (:func:`paired`). The first successes compared are by any
 means for both (an RL learner's first success comes from its exploration, as SBL's may); SBL's first
 success by plan has a column of its own.
 """
@@ -20,7 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-__all__ = ["METHODS", "Stat", "load", "markdown", "ratio", "save", "stat", "summarise"]
+__all__ = ["METHODS", "Stat", "load", "markdown", "paired", "ratio", "save", "stat", "summarise"]
 
 METHODS = ("sbl", "ppo", "dqn")
 """The methods in the order the table lists them."""
@@ -70,6 +71,20 @@ def ratio(rl: Stat, sbl: Stat) -> str:
     return f"{mark}{rl.mean / sbl.mean:.3g}"
 
 
+def paired(rl: list[dict[str, Any]], sbl: list[dict[str, Any]], key: str) -> str:
+    """The median over the seeds where both reached ``key`` of the RL learner's steps over SBL's, with how
+    many seeds that is (``—`` when none)."""
+    steps = {run["seed"]: run.get(key) for run in sbl}
+    ratios = [
+        float(run[key]) / float(steps[run["seed"]])
+        for run in rl
+        if run.get(key) is not None and steps.get(run["seed"]) not in (None, 0)
+    ]
+    if not ratios:
+        return "—"
+    return f"{statistics.median(ratios):.3g} (median of {len(ratios)})"
+
+
 def summarise(report: dict[str, Any]) -> list[dict[str, Any]]:
     """One row per environment and method that has runs: its counts, wall time and ratios to SBL."""
     runs = report["runs"]
@@ -95,6 +110,7 @@ def summarise(report: dict[str, Any]) -> list[dict[str, Any]]:
                     "seconds": statistics.fmean(float(run["seconds"]) for run in mine),
                     "first_ratio": ratio(first, sbl_first) if method != "sbl" and sbl else "—",
                     "rate_ratio": ratio(rate, sbl_rate) if method != "sbl" and sbl else "—",
+                    "paired_ratio": paired(mine, sbl, "rate_reached") if method != "sbl" and sbl else "—",
                 }
             )
     return rows
@@ -111,15 +127,15 @@ def markdown(report: dict[str, Any]) -> str:
         "",
         "| Environment | Method | First success (steps) | First by plan (steps) | "
         f"{settings['rate']:.0%} over {settings['window']} episodes (steps) | Episodes won | Wall time (s, mean) | "
-        "Ratio RL/SBL, first success | Ratio RL/SBL, rate |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "Ratio RL/SBL, first success | Ratio RL/SBL, rate | Ratio RL/SBL, rate, seed by seed |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for row in summarise(report):
         by_plan = row["first_by_plan"].cell() if row["first_by_plan"] is not None else "—"
         lines.append(
             f"| {row['env']} | {_NAMES[row['method']]} | {row['first_success'].cell()} | {by_plan} | "
             f"{row['rate_reached'].cell()} | {row['won']} | {row['seconds']:.1f} | "
-            f"{row['first_ratio']} | {row['rate_ratio']} |"
+            f"{row['first_ratio']} | {row['rate_ratio']} | {row['paired_ratio']} |"
         )
     return "\n".join([*lines, *_per_seed(report)]) + "\n"
 
