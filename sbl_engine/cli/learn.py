@@ -42,7 +42,7 @@ import contextlib
 import json
 import sys
 from collections.abc import Callable, Iterable, Iterator
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from sbl_rules import SblError
 
@@ -139,7 +139,6 @@ def _both(*sinks: Callable[[Event], None] | None) -> Callable[[Event], None] | N
 def _learn_symbolic(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> int:
     """``sbl learn`` in a symbolic grid world: a goal clause, a seed, a life, a model and a trace."""
     from sbl_engine.experiments.symbolic import run_symbolic
-    from sbl_rules.io.formats import save_model
 
     given = (args.resume, args.goal_scene, args.preset, args.checkpoint_every)
     if any(value is not None for value in given) or args.goal_after is not None or args.interactive:
@@ -152,19 +151,14 @@ def _learn_symbolic(args: argparse.Namespace, trace: Callable[[Event], None] | N
     printer = None if args.json else ProgressPrinter(sys.stdout)
     seed = 0 if args.seed is None else args.seed
     run = run_symbolic(args.world, seed, args.max_actions, args.goal, _both(trace, printer), read_settings(args))
-    if args.out is not None:
-        save_model(run.agent.to_model(), args.out)
-    summary = run.summary()
-    if args.json:
-        print(json.dumps(summary, sort_keys=True))
-    else:
-        print(
+
+    def describe(summary: dict[str, Any]) -> list[str]:
+        return [
             f"{summary['world']}, seed {summary['seed']}: {summary['actions']} actions, {summary['predictions']} "
             f"predictions, {summary['surprises']} surprises, {summary['rules']} rules, {summary['seconds']} s"
-        )
-        if args.out is not None:
-            print(f"model saved to {args.out}")
-    return 0
+        ]
+
+    return _report(args, run, describe)
 
 
 def _learn_gym(args: argparse.Namespace, trace: Callable[[Event], None] | None) -> int:
@@ -172,7 +166,6 @@ def _learn_gym(args: argparse.Namespace, trace: Callable[[Event], None] | None) 
     clause such as ``(Reward, >, 0)``, a seed, a life, a model and a trace."""
     from sbl_engine.gym import run_gym
     from sbl_engine.reporting import ProgressPrinter
-    from sbl_rules.io.formats import save_model
 
     given = (args.resume, args.goal_scene, args.preset, args.checkpoint_every)
     if any(value is not None for value in given) or args.interactive:
@@ -192,22 +185,36 @@ def _learn_gym(args: argparse.Namespace, trace: Callable[[Event], None] | None) 
         goal_after=goal_after,
         settings=read_settings(args),
     )
+
+    def describe(summary: dict[str, Any]) -> list[str]:
+        lines = [
+            f"{summary['world']}, seed {summary['seed']}: {summary['actions']} actions in {summary['episodes']} "
+            f"episodes, {summary['surprises']} surprises, {summary['rules']} rules, {summary['seconds']} s"
+        ]
+        if args.goal is not None:
+            how = "by a plan" if summary["reached_by_plan"] else "not by a plan"
+            done = f"reached after {summary['goal_at']} actions, {how}" if summary["goal_reached"] else "not reached"
+            lines.append(f"goal {args.goal} {done}")
+        return lines
+
+    return _report(args, run, describe)
+
+
+def _report(args: argparse.Namespace, run: Any, describe: Callable[[dict[str, Any]], list[str]]) -> int:
+    """Save a symbolic or Gymnasium life's model where ``--out`` asks, and print its summary: one JSON object
+    with ``--json``, else the lines ``describe`` makes of it and where the model went."""
+    from sbl_rules.io.formats import save_model
+
     if args.out is not None:
         save_model(run.agent.to_model(), args.out)
     summary = run.summary()
     if args.json:
         print(json.dumps(summary, sort_keys=True))
-    else:
-        print(
-            f"{summary['world']}, seed {summary['seed']}: {summary['actions']} actions in {summary['episodes']} "
-            f"episodes, {summary['surprises']} surprises, {summary['rules']} rules, {summary['seconds']} s"
-        )
-        if args.goal is not None:
-            how = "by a plan" if summary["reached_by_plan"] else "not by a plan"
-            done = f"reached after {summary['goal_at']} actions, {how}" if summary["goal_reached"] else "not reached"
-            print(f"goal {args.goal} {done}")
-        if args.out is not None:
-            print(f"model saved to {args.out}")
+        return 0
+    for line in describe(summary):
+        print(line)
+    if args.out is not None:
+        print(f"model saved to {args.out}")
     return 0
 
 
