@@ -137,19 +137,16 @@ class NearestInstances:
         """Each remembered "before", as its feature names, features and sensors, by action: a "before" whose
         names differ from a state's in more than the nearest so far is farther, whatever its attributes."""
         self._found: dict[tuple[str, Observation], tuple[int, Instance] | None] = {}
-        self._with: dict[tuple[str, str, bool], list[tuple[int, Instance, FeatureState | float]]] = {}
-        """The instances of an action that saw a name before and after, with what their "before" saw of it:
-        (action, name, is a sensor)."""
+        self._with: dict[tuple[str, str], list[tuple[int, Instance, FeatureState]]] = {}
+        """The instances of an action that saw a feature before and after, with its state in their "before"."""
+        self._reading: dict[tuple[str, str], list[tuple[int, Instance, float]]] = {}
+        """The instances of an action that read a sensor before and after, with its reading in their "before"."""
         for action, instances in self._by_action.items():
             for index, (before, after) in enumerate(instances):
                 for name in sorted(before.features.keys() & after.features.keys()):
-                    self._with.setdefault((action, name, False), []).append(
-                        (index, (before, after), before.features[name])
-                    )
+                    self._with.setdefault((action, name), []).append((index, (before, after), before.features[name]))
                 for name in sorted(before.sensors.keys() & after.sensors.keys()):
-                    self._with.setdefault((action, name, True), []).append(
-                        (index, (before, after), before.sensors[name])
-                    )
+                    self._reading.setdefault((action, name), []).append((index, (before, after), before.sensors[name]))
         self._found_for: dict[tuple[str, str, FeatureState | float], tuple[int, Instance] | None] = {}
 
     def __len__(self) -> int:
@@ -183,7 +180,8 @@ class NearestInstances:
         in 50 counts), with its index among that action's instances; ``None`` when ``observation`` lacks
         ``name`` or no such instance is remembered. Ties go to the most recent instance."""
         state = observation.feature(name)
-        seen: FeatureState | float | None = state if state is not None else observation.sensor(name)
+        reading = observation.sensor(name) if state is None else None
+        seen: FeatureState | float | None = state if state is not None else reading
         if seen is None:
             return None
         key = (action, name, seen)
@@ -191,16 +189,15 @@ class NearestInstances:
             return self._found_for[key]
         best: tuple[int, Instance] | None = None
         best_distance = math.inf
-        candidates = reversed(self._with.get((action, name, state is None), ()))
         if state is not None:
             log, size, x, y = math.log, state[0] + 1, state[1], state[2]
-            for index, instance, other in candidates:
+            for index, instance, other in reversed(self._with.get((action, name), ())):
                 gap = abs(log(size / (other[0] + 1))) + (abs(x - other[1]) + abs(y - other[2])) / _POSITION_SCALE
                 if gap < best_distance:
                     best, best_distance = (index, instance), gap
-        else:
-            for index, instance, reading in candidates:
-                gap = abs(seen - reading) / _SENSOR_SCALE
+        elif reading is not None:
+            for index, instance, other_reading in reversed(self._reading.get((action, name), ())):
+                gap = abs(reading - other_reading) / _SENSOR_SCALE
                 if gap < best_distance:
                     best, best_distance = (index, instance), gap
         self._found_for[key] = best

@@ -98,8 +98,6 @@ MAX_COMBINATIONS = 4
 MAX_OUTCOMES = 8
 """The most forecasts of one action from one observation."""
 
-_UNSEEN = object()
-
 _DEFAULT_STEP = {">": 1, "<": -1, ">=": 0, "<=": 0, "=": 0, "!=": 1}
 
 
@@ -330,9 +328,9 @@ class Forecaster:
                 chosen.append(fallback)
                 continue
             key = (rule.id, way, position, found[0])
-            effect = self._atom_effects.get(key, _UNSEEN)
-            if effect is _UNSEEN:
-                effect = self._atom_effects[key] = _effect(atom, found[1]) if check(*found[1]) else None
+            if key not in self._atom_effects:
+                self._atom_effects[key] = _effect(atom, found[1]) if check(*found[1]) else None
+            effect = self._atom_effects[key]
             chosen.append(fallback if effect is None else effect)
         return chosen
 
@@ -360,7 +358,7 @@ class Forecaster:
         action: str = "",
     ) -> list[tuple[dict, dict, set, dict]]:
         sizes = [len(self._way_effects(rule)) or 1 for rule in rules]
-        bases = []
+        bases: list[tuple[dict, dict, set, dict]] = []
         made: set[tuple] = set()
         for pick in _cheapest_picks(sizes, self._most * 2):
             if len(bases) == self._most:
