@@ -20,6 +20,7 @@ from sbl_engine.learner import (
     RuleSplit,
     Surprise,
 )
+from sbl_engine.learner.memory import RuleMemory
 from sbl_engine.planning import (
     GoalCondition,
     GoalScene,
@@ -33,9 +34,12 @@ from sbl_engine.planning import (
     search,
     settled,
 )
+from sbl_engine.planning.magnitudes import NearestInstances
+from sbl_engine.planning.planner import _changeable, _Instances
+from sbl_engine.planning.prediction import Forecaster
 from sbl_engine.symbolic_world import SymbolicWorld
 from sbl_rules import And, Condition, ModelError, Not, Observation, Or, Prediction, Rule, WorldModel
-from sbl_rules.strategies import observations
+from sbl_rules.strategies import ACTIONS, observations, world_models
 
 FAR = Observation({"RedWall": (3600, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
 NEARER = Observation({"RedWall": (4800, 160, 70), "WhiteFloor": (3000, 160, 200)}, {"Range": 30})
@@ -189,9 +193,10 @@ def test_a_goal_already_reached_needs_no_step():
 
 def test_an_unknown_outcome_leads_nowhere_and_the_budget_bounds_the_search():
     result = search(
-        [grow()], FAR, GoalCondition(Condition("BlueWall", "%")), ("F",), settings=PlannerSettings(budget=25)
+        [grow()], FAR, GoalCondition(Condition("RedWall", ">", 10**9)), ("F",), settings=PlannerSettings(budget=25)
     )
     assert result.plan is None and result.expanded == 25
+    assert search([grow()], FAR, GoalCondition(Condition("BlueWall", "%")), ("F",)).expanded == 0
     assert search([], FAR, GoalScene(NEAR), ("F",)).expanded == 1
 
 
@@ -615,3 +620,68 @@ def test_until_seen_a_goal_in_view_is_reached_at_once():
     agent.set_goal(world.scene_at(world.pose))
     assert [(type(e), getattr(e, "by_plan", None)) for e in events] == [(GoalSet, None), (GoalReached, False)]
     assert agent.goal is None
+
+
+_MAGNITUDES = st.sampled_from(("last", "nearest", "feature"))
+
+
+@given(
+    world_models(),
+    st.lists(st.tuples(observations(), st.sampled_from(ACTIONS), observations()), max_size=6),
+    observations(),
+    _MAGNITUDES,
+)
+@settings(max_examples=150, deadline=None)
+def test_a_forecast_changes_only_the_names_the_planner_counts_as_changeable(model, experience, start, magnitudes):
+    """The ground of skipping a search for a goal no forecast can change: every forecast of every action,
+    with each source of magnitudes, keeps the start's value of each name outside ``_changeable``."""
+    index = RuleMemory(model.rules)
+    nearest = NearestInstances(experience) if magnitudes != "last" else None
+    fixed = set(start.names()) - _changeable(index, nearest, start)
+    forecaster = Forecaster(_Instances(index), nearest, by_feature=magnitudes == "feature")
+    view = index.view(start)
+    for action in ACTIONS:
+        concrete = index.select(action, view)
+        transitions = index.select(action, view, abstract=True)
+        for _, predicted, _ in forecaster.outcomes(start, concrete, transitions, action):
+            for name in fixed:
+                assert predicted.feature(name) == start.feature(name)
+                assert predicted.sensor(name) == start.sensor(name)
+
+
+def test_a_condition_goal_no_forecast_can_change_is_not_searched():
+    """A reward no rule predicts and no remembered step changed: no plan, and no node spent on it;
+    once a step changed it, the search looks, and a forecast carrying that change reaches it."""
+    turn = Rule(
+        "1",
+        Condition("Wall", "%"),
+        "LEFT",
+        Prediction("Wall", "x>"),
+        before_past=Observation({"Wall": (40, 2, 3)}, {"Reward": 0}),
+        after_past=Observation({"Wall": (40, 4, 3)}, {"Reward": 0}),
+    )
+    step = Rule(
+        "2",
+        Condition("Wall", "%"),
+        "FORWARD",
+        Prediction("Wall", ">"),
+        before_past=Observation({"Wall": (40, 2, 3)}, {"Reward": 0}),
+        after_past=Observation({"Wall": (50, 2, 3)}, {"Reward": 0}),
+    )
+    start = Observation({"Wall": (40, 2, 3)}, {"Reward": 0})
+    goal = GoalCondition(Condition("Reward", ">", 0))
+    quiet = [(start, "FORWARD", Observation({"Wall": (50, 2, 3)}, {"Reward": 0}))]
+    found = search(
+        [turn, step], start, goal, ("LEFT", "FORWARD"), settings=PlannerSettings(magnitudes="feature"), experience=quiet
+    )
+    assert found.plan is None and found.expanded == 0
+    rewarded = [*quiet, (start, "FORWARD", Observation({"Wall": (50, 2, 3)}, {"Reward": 1}))]
+    found = search(
+        [turn, step],
+        start,
+        goal,
+        ("LEFT", "FORWARD"),
+        settings=PlannerSettings(magnitudes="feature"),
+        experience=rewarded,
+    )
+    assert found.plan is not None and found.plan.actions == ("FORWARD",)

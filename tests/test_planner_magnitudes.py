@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sbl_engine.planning import GoalScene, PlannerSettings, ToleranceMatcher, search
+from sbl_engine.planning import GoalCondition, GoalScene, PlannerSettings, ToleranceMatcher, search
 from sbl_engine.planning.magnitudes import (
     FEATURE_MISMATCH,
     NearestInstances,
@@ -16,7 +16,7 @@ from sbl_engine.planning.magnitudes import (
     within_readings,
 )
 from sbl_engine.planning.prediction import Forecaster
-from sbl_rules import Condition, Observation, Prediction, Rule
+from sbl_rules import Branch, Condition, Observation, Or, Prediction, Rule
 from sbl_rules.strategies import observations
 
 FAR = Observation({"Red": (1000, 100, 60), "Floor": (9000, 160, 200)})
@@ -235,9 +235,12 @@ _EXPERIENCE = st.lists(st.tuples(observations(), st.sampled_from(["F", "B"]), ob
 
 @given(_EXPERIENCE, observations(), _NAMES)
 @settings(max_examples=200, deadline=None)
-def test_a_feature_s_nearest_instance_is_the_latest_of_those_that_saw_it_most_alike(experience, state, name):
+def test_a_feature_s_nearest_instance_is_the_latest_of_those_that_saw_it_most_alike_in_the_nearest_state(
+    experience, state, name
+):
     """``nearest_for`` against a brute force: among the action's instances that saw the name before and
-    after, the least unlike its state before, the latest of equals; none when the state lacks the name."""
+    after, the least unlike its state before, then of those the one whose whole "before" is least unlike
+    the state, the latest of equals; none when the state lacks the name."""
     memory = NearestInstances(experience)
     instances = [(before, after) for before, action, after in experience if action == "F"]
     found = memory.nearest_for("F", name, state)
@@ -246,12 +249,56 @@ def test_a_feature_s_nearest_instance_is_the_latest_of_those_that_saw_it_most_al
     candidates = []
     for index, (before, after) in enumerate(instances):
         if seen is not None and before.feature(name) is not None and after.feature(name) is not None:
-            candidates.append((state_distance(seen, before.feature(name)), -index))
-        elif seen is None and before.sensor(name) is not None and after.sensor(name) is not None:
-            candidates.append((abs(reading - before.sensor(name)) / 50.0, -index) if reading is not None else None)
-    candidates = [candidate for candidate in candidates if candidate is not None]
+            candidates.append((state_distance(seen, before.feature(name)), distance(state, before), -index))
+        elif seen is None and reading is not None and None not in (before.sensor(name), after.sensor(name)):
+            candidates.append((abs(reading - before.sensor(name)) / 50.0, distance(state, before), -index))
     if (seen is None and reading is None) or not candidates:
         assert found is None
         return
-    index = -min(candidates)[1]
+    index = -min(candidates)[2]
     assert found is not None and found[0] == index and found[1] == instances[index]
+
+
+def test_a_reading_alike_in_every_instance_comes_from_the_one_in_the_nearest_state():
+    """A reward reads 0 before every step: its change is carried from the step taken where the whole
+    state looked like this one (in front of the goal), not from the latest step."""
+    front, aside = Observation({"Goal": (1, 3, 5)}, {"Reward": 0}), Observation({"Goal": (1, 1, 2)}, {"Reward": 0})
+    won = (front, "FORWARD", Observation({}, {"Reward": 1}))
+    walked = (aside, "FORWARD", Observation({"Goal": (1, 1, 3)}, {"Reward": 0}))
+    memory = NearestInstances([won, walked])
+    assert memory.nearest_for("FORWARD", "Reward", front)[1] == (won[0], won[2])
+    assert memory.nearest_for("FORWARD", "Reward", aside)[1] == (walked[0], walked[2])
+
+
+def _reward_rule() -> Rule:
+    """The reward rule no short clause divided: rarely a reward after FORWARD, mostly none."""
+    rise, stay = Prediction("Reward", ">"), Prediction("Reward", "<=")
+    return Rule("1", Condition("Reward", "%"), "FORWARD", Or(rise, stay), branches=(Branch(rise, 2), Branch(stay, 40)))
+
+
+def _won_and_walked() -> tuple[Observation, Observation, list]:
+    front, aside = Observation({"Goal": (1, 3, 5)}, {"Reward": 0}), Observation({"Goal": (1, 1, 2)}, {"Reward": 0})
+    experience = [
+        (front, "FORWARD", Observation({}, {"Reward": 1})),
+        (aside, "FORWARD", Observation({"Goal": (1, 1, 1)}, {"Reward": 0})),
+    ]
+    return front, aside, experience
+
+
+@pytest.mark.parametrize("magnitudes", ["nearest", "feature"])
+def test_a_probabilistic_rule_comes_true_as_it_did_in_the_state_most_alike(magnitudes):
+    """In front of the goal the rare branch came true, so the forecast of each action as its rules come
+    true counts on it there, and on the frequent one elsewhere: the reward is planned for where it was won."""
+    front, aside, experience = _won_and_walked()
+    goal = GoalCondition(Condition("Reward", ">", 0))
+    chosen = PlannerSettings(magnitudes=magnitudes, combinations=1)
+    plan = search([_reward_rule()], front, goal, ("FORWARD",), settings=chosen, experience=experience).plan
+    assert plan is not None and plan.actions == ("FORWARD",) and plan.steps[0].expected.sensor("Reward") == 1
+    assert search([_reward_rule()], aside, goal, ("FORWARD",), settings=chosen, experience=experience).plan is None
+
+
+def test_without_remembered_instances_a_probabilistic_rule_counts_on_its_most_frequent_branch():
+    front, _, experience = _won_and_walked()
+    goal = GoalCondition(Condition("Reward", ">", 0))
+    last = PlannerSettings(magnitudes="last", combinations=1)
+    assert search([_reward_rule()], front, goal, ("FORWARD",), settings=last, experience=experience).plan is None

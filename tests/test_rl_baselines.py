@@ -163,6 +163,14 @@ def test_the_summary_and_the_markdown_compare_each_rl_learner_with_sbl():
     assert "| 1 | 20 | 100! | 100! | 500 | 600 |" in text
 
 
+def test_when_the_methods_ran_different_seeds_the_ratios_are_over_the_seeds_both_ran():
+    report = {**REPORT, "runs": [*REPORT["runs"], _run("ppo", 2, 9000, 9000, 9000)]}
+    rows = summarise(report)
+    assert rows[1]["seeds"] == [0, 1, 2] and rows[1]["first_ratio"] == "26.7" and rows[1]["rate_ratio"] == "≤7"
+    assert rows[1]["first_success"].seeds == 3
+    assert markdown(report).startswith("Seeds SBL 0-1, PPO 0-2 (each ratio over the seeds both ran); RL budget")
+
+
 def test_the_seed_by_seed_ratio_takes_the_median_over_the_seeds_both_reached():
     sbl = [_run("sbl", 0, 10, 100, 100), _run("sbl", 1, 10, None, 100), _run("sbl", 2, 10, 50, 100)]
     ppo = [_run("ppo", 0, 10, 1000, 1000), _run("ppo", 1, 10, 500, 500), _run("ppo", 2, 10, 400, 400)]

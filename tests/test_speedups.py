@@ -246,26 +246,6 @@ def test_the_nearest_instance_is_the_one_a_plain_scan_finds(instances, state) ->
     assert memory.nearest("B", state) is None
 
 
-@given(st.lists(st.tuples(observations(), observations()), min_size=1, max_size=12), observations())
-@settings(max_examples=200, deadline=None)
-def test_the_nearest_instance_for_a_feature_is_the_one_a_plain_scan_finds(instances, state) -> None:
-    memory = NearestInstances([(before, "A", after) for before, after in instances])
-    for name in state.names():
-        seen = state.feature(name)
-        best, best_distance = None, math.inf
-        for index in range(len(instances) - 1, -1, -1):
-            before, after = instances[index]
-            if seen is not None and name in before.features and name in after.features:
-                gap = state_distance(seen, before.features[name])
-            elif seen is None and name in before.sensors and name in after.sensors:
-                gap = abs(state.sensor(name) - before.sensors[name]) / 50.0
-            else:
-                continue
-            if gap < best_distance:
-                best, best_distance = (index, instances[index]), gap
-        assert memory.nearest_for("A", name, state) == best
-
-
 @given(st.lists(st.integers(1, 4), max_size=5), st.integers(1, 8))
 @settings(max_examples=200, deadline=None)
 def test_the_cheapest_picks_are_the_smallest_sums_in_order(sizes, count) -> None:

@@ -4,9 +4,9 @@ A report is ``{"settings": {...}, "runs": [...]}``: one run per environment, met
 the figures of :func:`.sb3.train` or :func:`.sbl.sbl_run` and its ``env``, ``method`` and ``seed``. The
 summary is made again from the runs whenever it is rendered. A count that was not reached within the
 budget is taken at the steps the learner performed: a mean over such runs is a lower bound, marked
-``≥``. A ratio is the RL learner's mean steps over SBL's: ``≥`` when only the RL learner has runs
-not reached, ``≤`` when only SBL has, ``?`` when both have. Seed by seed, the ratio is also given over the seeds where
-both reached the rate (:func:`paired`). The first successes compared are by any
+``≥``. A ratio is the RL learner's mean steps over SBL's, over the seeds both ran: ``≥`` when only the
+RL learner has runs not reached, ``≤`` when only SBL has, ``?`` when both have. Seed by seed, the ratio
+is also given over the seeds where both reached the rate (:func:`paired`). The first successes compared are by any
 means for both (an RL learner's first success comes from its exploration, as SBL's may); SBL's first
 success by plan has a column of its own.
 """
@@ -92,12 +92,14 @@ def summarise(report: dict[str, Any]) -> list[dict[str, Any]]:
     for env in dict.fromkeys(run["env"] for run in runs):
         here = [run for run in runs if run["env"] == env]
         sbl = [run for run in here if run["method"] == "sbl"]
-        sbl_first, sbl_rate = stat(sbl, "first_success"), stat(sbl, "rate_reached")
         for method in METHODS:
             mine = sorted((run for run in here if run["method"] == method), key=lambda run: run["seed"])
             if not mine:
                 continue
             first, rate = stat(mine, "first_success"), stat(mine, "rate_reached")
+            both = {run["seed"] for run in mine} & {run["seed"] for run in sbl}
+            ours = [run for run in mine if run["seed"] in both]
+            theirs = [run for run in sbl if run["seed"] in both]
             rows.append(
                 {
                     "env": env,
@@ -108,20 +110,34 @@ def summarise(report: dict[str, Any]) -> list[dict[str, Any]]:
                     "rate_reached": rate,
                     "won": _won(mine),
                     "seconds": statistics.fmean(float(run["seconds"]) for run in mine),
-                    "first_ratio": ratio(first, sbl_first) if method != "sbl" and sbl else "—",
-                    "rate_ratio": ratio(rate, sbl_rate) if method != "sbl" and sbl else "—",
-                    "paired_ratio": paired(mine, sbl, "rate_reached") if method != "sbl" and sbl else "—",
+                    "first_ratio": _ratio(ours, theirs, "first_success") if method != "sbl" and both else "—",
+                    "rate_ratio": _ratio(ours, theirs, "rate_reached") if method != "sbl" and both else "—",
+                    "paired_ratio": paired(mine, sbl, "rate_reached") if method != "sbl" and both else "—",
                 }
             )
     return rows
 
 
+def _ratio(rl: list[dict[str, Any]], sbl: list[dict[str, Any]], key: str) -> str:
+    """:func:`ratio` of the two methods' counts over the same seeds (the callers pass only those)."""
+    return ratio(stat(rl, key), stat(sbl, key))
+
+
 def markdown(report: dict[str, Any]) -> str:
     """The report's table in Markdown, with the settings it was made with."""
     settings = report["settings"]
-    seeds = _seeds(sorted({run["seed"] for run in report["runs"]}))
+    by_method = {
+        method: _seeds(sorted({run["seed"] for run in report["runs"] if run["method"] == method}))
+        for method in METHODS
+        if any(run["method"] == method for run in report["runs"])
+    }
+    if len(set(by_method.values())) <= 1:
+        seeds = f"Seeds {_seeds(sorted({run['seed'] for run in report['runs']}))}"
+    else:
+        listed = ", ".join(f"{_NAMES[method]} {ran}" for method, ran in by_method.items())
+        seeds = f"Seeds {listed} (each ratio over the seeds both ran)"
     lines = [
-        f"Seeds {seeds}; RL budget {settings['budget']:,} environment steps, SBL budget "
+        f"{seeds}; RL budget {settings['budget']:,} environment steps, SBL budget "
         f"{settings['sbl_budget']:,} actions; success rate {settings['rate']:.0%} over the last "
         f"{settings['window']} episodes.",
         "",

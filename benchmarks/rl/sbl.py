@@ -25,8 +25,8 @@ import time
 
 from sbl_engine.environment import TimedEnvironment
 from sbl_engine.experiments.run import run_learning
-from sbl_engine.gym import REWARD, gym_world
-from sbl_engine.learner import Agent, Event, GoalReached, GoalSeen
+from sbl_engine.gym import REWARD, gym_agent, gym_world
+from sbl_engine.learner import Event, GoalReached, GoalSeen
 from sbl_engine.settings import Settings
 from sbl_rules.notation import parse_condition
 
@@ -58,8 +58,7 @@ def sbl_run(
         return _box(spec, seed, budget)
     world = gym_world(spec.sbl_world, seed)
     environment = TimedEnvironment(world)
-    extra = {"priority": world.priority} if world.priority is not None else {}
-    agent = Agent(environment, seed=seed, world=spec.sbl_world, settings=settings, **extra)  # type: ignore[arg-type]
+    agent = gym_agent(world, spec.sbl_world, seed, settings, environment)
     goal = parse_condition(GOAL, source="<goal>")
     by_plan: list[GoalReached] = []
     agent.subscribe(lambda event: by_plan.append(event) if isinstance(event, GoalReached) and event.by_plan else None)

@@ -11,7 +11,8 @@
 * :mod:`.miniworld_view` and :mod:`.miniworld_world` — MiniWorld's first-person camera frame as one
   feature per class of surface (boxes by colour, floor, wall, ceiling), and MiniWorld environments as worlds;
 * :mod:`.specs` — worlds named ``minigrid:ENV_ID``, ``miniworld:ENV_ID`` or ``gym:ENV_ID``;
-* :mod:`.run` — :func:`run_gym`, one learning life in such a world.
+* :mod:`.run` — :func:`run_gym`, one learning life in such a world, and :func:`gym_agent`, the
+  agent it lives with.
 
 This package sits above the engine core, beside the robot adapter; the engine core never
 imports it, MiniGrid is imported only when a MiniGrid world or perceptor is made
@@ -26,7 +27,7 @@ from .minigrid_world import NAVIGATION, minigrid_actions, minigrid_world
 from .miniworld_view import MiniWorldPerceptor
 from .miniworld_world import miniworld_world
 from .perceptor import Percept, Perceptor, VectorPerceptor
-from .run import GymRun, run_gym
+from .run import GymRun, gym_agent, run_gym
 from .specs import FAMILIES, gym_world, is_gym_spec
 from .world import ENDINGS, REWARD, TERMINATED, TRUNCATED, GymWorld
 
@@ -49,6 +50,7 @@ __all__ = [
     "Perceptor",
     "VectorPerceptor",
     "env_labels",
+    "gym_agent",
     "gym_world",
     "is_gym_spec",
     "minigrid_actions",

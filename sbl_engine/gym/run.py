@@ -20,7 +20,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from sbl_engine.environment import TimedEnvironment
+from sbl_engine.environment import Environment, TimedEnvironment
 from sbl_engine.learner import Agent, Event, GoalReached, GoalSeen, PlanFound
 from sbl_engine.settings import Settings
 from sbl_rules import Clause, ModelError
@@ -29,7 +29,24 @@ from sbl_rules.notation import parse_condition
 from .specs import gym_world
 from .world import GymWorld
 
-__all__ = ["GymRun", "run_gym"]
+__all__ = ["GymRun", "gym_agent", "run_gym"]
+
+
+def gym_agent(
+    world: GymWorld,
+    spec: str,
+    seed: int,
+    settings: Settings | None = None,
+    environment: Environment | None = None,
+) -> Agent:
+    """The agent of a life in ``world`` (made from ``spec``): seeded with ``seed``, with the operator
+    priority and the significance the world asks for, acting on ``environment`` (``world`` itself when
+    ``None``, or a wrapper of it such as a :class:`~sbl_engine.environment.TimedEnvironment`)."""
+    extra: dict[str, object] = {"priority": world.priority} if world.priority is not None else {}
+    if world.significance is not None:
+        extra["significance"] = world.significance
+    acted_on = world if environment is None else environment
+    return Agent(acted_on, seed=seed, world=spec, settings=settings, **extra)  # type: ignore[arg-type]
 
 
 @dataclass
@@ -102,10 +119,7 @@ def run_gym(
     target = parse_condition(goal, source="<goal>") if isinstance(goal, str) else goal
     world = gym_world(spec, seed, actions=actions)
     environment = TimedEnvironment(world)
-    extra: dict[str, object] = {"priority": world.priority} if world.priority is not None else {}
-    if world.significance is not None:
-        extra["significance"] = world.significance
-    agent = Agent(environment, seed=seed, world=spec, settings=settings, **extra)  # type: ignore[arg-type]
+    agent = gym_agent(world, spec, seed, settings, environment)
     plan_lengths: list[int] = []
     reached: list[GoalReached] = []
     seen: list[GoalSeen] = []

@@ -124,12 +124,21 @@ class NearestInstances:
         self._by_action: dict[str, list[Instance]] = {}
         self.readings: dict[str, tuple[float, float]] = {}
         """Each sensor's lowest and highest reading in the remembered instances."""
+        changed: set[str] = set()
         for before, action, after in experience:
             self._by_action.setdefault(action, []).append((before, after))
+            if before != after:
+                changed.update(
+                    name
+                    for name in before.names() + after.names()
+                    if before.feature(name) != after.feature(name) or before.sensor(name) != after.sensor(name)
+                )
             for seen in (before, after):
                 for name, reading in seen.sensors.items():
                     low, high = self.readings.get(name, (reading, reading))
                     self.readings[name] = (min(low, reading), max(high, reading))
+        self.changed = frozenset(changed)
+        """The names of the features and sensors that changed in some remembered instance."""
         self._parts = {
             action: [(frozenset(before.features), before.features, before.sensors) for before, _ in instances]
             for action, instances in self._by_action.items()
@@ -147,7 +156,9 @@ class NearestInstances:
                     self._with.setdefault((action, name), []).append((index, (before, after), before.features[name]))
                 for name in sorted(before.sensors.keys() & after.sensors.keys()):
                     self._reading.setdefault((action, name), []).append((index, (before, after), before.sensors[name]))
-        self._found_for: dict[tuple[str, str, FeatureState | float], tuple[int, Instance] | None] = {}
+        self._alike: dict[tuple[str, str, FeatureState | float], tuple[tuple[int, Instance], ...]] = {}
+        """The instances of an action that saw a name most alike a state of it, most recent first."""
+        self._found_for: dict[tuple[str, str, Observation], tuple[int, Instance]] = {}
 
     def __len__(self) -> int:
         return sum(len(instances) for instances in self._by_action.values())
@@ -178,29 +189,66 @@ class NearestInstances:
         """The instance of ``action`` in which ``name`` was in view (or read) before and after, and whose
         "before" saw it most like ``observation`` does (:func:`state_distance`; a reading by its difference
         in 50 counts), with its index among that action's instances; ``None`` when ``observation`` lacks
-        ``name`` or no such instance is remembered. Ties go to the most recent instance."""
+        ``name`` or no such instance is remembered.
+
+        Of instances that saw ``name`` alike, the one whose whole "before" is nearest ``observation``
+        (:func:`distance`) is taken, and of those the most recent: a sensor reads few values (a reward
+        is 0 before nearly every action), so its own reading tells nothing of which instance the state
+        resembles, and the most recent instance alone would forecast every step as the last one went."""
         state = observation.feature(name)
         reading = observation.sensor(name) if state is None else None
         seen: FeatureState | float | None = state if state is not None else reading
         if seen is None:
             return None
         key = (action, name, seen)
-        if key in self._found_for:
-            return self._found_for[key]
-        best: tuple[int, Instance] | None = None
+        alike = self._alike.get(key)
+        if alike is None:
+            alike = self._alike[key] = self._most_alike(action, name, state, reading)
+        if len(alike) < 2:
+            return alike[0] if alike else None
+        tie = (action, name, observation)
+        if tie not in self._found_for:
+            self._found_for[tie] = self._nearest_among(action, alike, observation)
+        return self._found_for[tie]
+
+    def _most_alike(
+        self, action: str, name: str, state: FeatureState | None, reading: float | None
+    ) -> tuple[tuple[int, Instance], ...]:
+        """The instances of ``action`` that saw ``name`` most like ``state`` (or ``reading``), most recent first."""
+        alike: list[tuple[int, Instance]] = []
         best_distance = math.inf
         if state is not None:
             log, size, x, y = math.log, state[0] + 1, state[1], state[2]
             for index, instance, other in reversed(self._with.get((action, name), ())):
                 gap = abs(log(size / (other[0] + 1))) + (abs(x - other[1]) + abs(y - other[2])) / _POSITION_SCALE
                 if gap < best_distance:
-                    best, best_distance = (index, instance), gap
+                    alike, best_distance = [(index, instance)], gap
+                elif gap == best_distance:
+                    alike.append((index, instance))
         elif reading is not None:
             for index, instance, other_reading in reversed(self._reading.get((action, name), ())):
                 gap = abs(reading - other_reading) / _SENSOR_SCALE
                 if gap < best_distance:
-                    best, best_distance = (index, instance), gap
-        self._found_for[key] = best
+                    alike, best_distance = [(index, instance)], gap
+                elif gap == best_distance:
+                    alike.append((index, instance))
+        return tuple(alike)
+
+    def _nearest_among(
+        self, action: str, alike: tuple[tuple[int, Instance], ...], observation: Observation
+    ) -> tuple[int, Instance]:
+        """Of ``alike`` (most recent first), the one whose "before" is nearest ``observation``; the first of equals."""
+        parts = self._parts[action]
+        features, sensors = observation.features, observation.sensors
+        names = features.keys()
+        best, best_distance = alike[0], math.inf
+        for index, instance in alike:
+            other_names, other_features, other_sensors = parts[index]
+            if FEATURE_MISMATCH * len(names ^ other_names) >= best_distance:
+                continue
+            gap = _distance(features, sensors, other_features, other_sensors, best_distance)
+            if gap < best_distance:
+                best, best_distance = (index, instance), gap
         return best
 
 

@@ -57,7 +57,7 @@ from sbl_engine.semantics import holds_on_pair
 from sbl_rules import Observation, Rule
 from sbl_rules.learning import PlanStep
 
-from .goals import Goal, GoalScene, SceneMatcher, ToleranceMatcher
+from .goals import Goal, GoalCondition, GoalScene, SceneMatcher, ToleranceMatcher
 from .magnitudes import NearestInstances
 from .prediction import MAX_COMBINATIONS, Forecaster, Instance, own_instance
 
@@ -168,6 +168,8 @@ class RuleIndex(Protocol):
     def select(self, action: str, observation: Any, *, abstract: bool = False) -> list[Rule]: ...
 
     def get(self, rule_id: str) -> Rule | None: ...
+
+    def rules(self) -> tuple[Rule, ...]: ...
 
 
 def _index(rules: RuleIndex | Iterable[Rule]) -> RuleIndex:
@@ -303,6 +305,8 @@ def search(
     if goal.reached(start, target.matcher):
         return SearchResult(Plan(()), 0)
     nearest = NearestInstances(experience) if settings.magnitudes != "last" else None
+    if isinstance(goal, GoalCondition) and not goal.clause.features() & _changeable(index, nearest, start):
+        return SearchResult(None, 0)
     forecaster = Forecaster(
         _Instances(index),
         nearest if nearest else None,
@@ -352,6 +356,26 @@ def search(
         _unwind(parent, closest_key) if closest_key is not None else None,
         _unwind(parent, in_view_key) if in_view_key is not None else None,
     )
+
+
+def _changeable(index: RuleIndex, nearest: NearestInstances | None, start: Observation) -> frozenset[str]:
+    """The names a forecast from ``start`` can change: those some rule predicts, and with remembered
+    instances those that changed in one (a forecast moves them as they moved there) or whose reading at
+    ``start`` lies outside the readings remembered (a forecast keeps a reading within them).
+
+    A condition goal that names none of them holds on every forecast as it holds on ``start``, and
+    does not hold there: no search can reach it, and none is made (``docs/algorithm.md``, *A goal no
+    forecast can change*)."""
+    names: set[str] = set()
+    for rule in index.rules():
+        names |= rule.predictions.features()
+    if nearest is not None:
+        names |= nearest.changed
+        for name, reading in start.sensors.items():
+            low, high = nearest.readings.get(name, (reading, reading))
+            if not low <= reading <= high:
+                names.add(name)
+    return frozenset(names)
 
 
 def _doubt(index: RuleIndex, step: PlanStep) -> float:

@@ -35,7 +35,8 @@ the last successful instance, then plain disjuncts (``P1``) before negated ones
 cheapest first, each applied in rule order, and puts each matching abstract
 rule on top of the preferred combination; the planner may pick any of these
 outcomes, and replans when the world picks another. A probabilistic rule's ways
-are its branches, most frequent first. An abstract rule has no
+are its branches, most frequent first; with remembered instances, those that held
+on the instance most like the state come first (:meth:`Forecaster.outcomes`). An abstract rule has no
 instance of its own; it uses that of the source rule whose instance satisfies
 the abstract predictions.
 
@@ -210,6 +211,8 @@ class Forecaster:
         self._checks: dict[str, list[list[_Check]]] = {}
         self._observations: dict[Observation, Observation] = {}
         self._verdicts: dict[tuple[str, Observation, Observation], frozenset[str]] = {}
+        self._orders: dict[tuple[str, int], tuple[int, ...]] = {}
+        """A probabilistic rule's ways in the order they are taken, by the remembered instance they held on."""
 
     def _observation(self, features: dict, sensors: dict) -> Observation:
         """The observation of this state; equal forecasts share one object for the search."""
@@ -358,11 +361,13 @@ class Forecaster:
         action: str = "",
     ) -> list[tuple[dict, dict, set, dict]]:
         sizes = [len(self._way_effects(rule)) or 1 for rule in rules]
+        orders = [self._order(rule, observation, action, near) for rule in rules]
         bases: list[tuple[dict, dict, set, dict]] = []
         made: set[tuple] = set()
-        for pick in _cheapest_picks(sizes, self._most * 2):
+        for cheapest in _cheapest_picks(sizes, self._most * 2):
             if len(bases) == self._most:
                 break
+            pick = tuple(order[index] for order, index in zip(orders, cheapest, strict=True))
             features = {name: list(state) for name, state in observation.features.items()}
             sensors, appeared = dict(observation.sensors), set[str]()
             for rule, index in zip(rules, pick, strict=True):
@@ -386,6 +391,30 @@ class Forecaster:
             }
             bases.append((features, sensors, appeared, doubts))
         return bases
+
+    def _order(
+        self, rule: Rule, observation: Observation, action: str, near: tuple[int, Instance] | None
+    ) -> tuple[int, ...]:
+        """The order in which ``rule``'s ways are taken from ``observation``: as :func:`alternatives` lists
+        them, except that with remembered instances a probabilistic rule's ways that held on the instance
+        most like the state come first. That instance is, by feature, the one in which the feature the rule
+        predicts looked most like it does in the state, else the whole state's nearest (``near``)."""
+        count = len(self._way_effects(rule)) or 1
+        if not rule.branches or self._nearest is None:
+            return tuple(range(count))
+        names = self._plan(rule)[2]
+        found = near
+        if self._by_feature and len(names) == 1:
+            found = self._nearest.nearest_for(action, next(iter(names)), observation)
+        if found is None:
+            return tuple(range(count))
+        key = (rule.id, found[0])
+        order = self._orders.get(key)
+        if order is None:
+            checks = self._checks[rule.id]
+            held = [way for way, way_checks in enumerate(checks) if all(check(*found[1]) for check in way_checks)]
+            order = self._orders[key] = (*held, *(way for way in range(count) if way not in held))
+        return order
 
     def _on_top(
         self,
