@@ -671,17 +671,12 @@ def test_a_condition_goal_no_forecast_can_change_is_not_searched():
     start = Observation({"Wall": (40, 2, 3)}, {"Reward": 0})
     goal = GoalCondition(Condition("Reward", ">", 0))
     quiet = [(start, "FORWARD", Observation({"Wall": (50, 2, 3)}, {"Reward": 0}))]
-    found = search(
-        [turn, step], start, goal, ("LEFT", "FORWARD"), settings=PlannerSettings(magnitudes="feature"), experience=quiet
-    )
+
+    def searched(experience):
+        chosen = PlannerSettings(magnitudes="feature")
+        return search([turn, step], start, goal, ("LEFT", "FORWARD"), settings=chosen, experience=experience)
+
+    found = searched(quiet)
     assert found.plan is None and found.expanded == 0
-    rewarded = [*quiet, (start, "FORWARD", Observation({"Wall": (50, 2, 3)}, {"Reward": 1}))]
-    found = search(
-        [turn, step],
-        start,
-        goal,
-        ("LEFT", "FORWARD"),
-        settings=PlannerSettings(magnitudes="feature"),
-        experience=rewarded,
-    )
+    found = searched([*quiet, (start, "FORWARD", Observation({"Wall": (50, 2, 3)}, {"Reward": 1}))])
     assert found.plan is not None and found.plan.actions == ("FORWARD",)
