@@ -40,6 +40,7 @@ True
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Collection, Iterable, Mapping
 
@@ -124,21 +125,12 @@ class NearestInstances:
         self._by_action: dict[str, list[Instance]] = {}
         self.readings: dict[str, tuple[float, float]] = {}
         """Each sensor's lowest and highest reading in the remembered instances."""
-        changed: set[str] = set()
         for before, action, after in experience:
             self._by_action.setdefault(action, []).append((before, after))
-            if before != after:
-                changed.update(
-                    name
-                    for name in before.names() + after.names()
-                    if before.feature(name) != after.feature(name) or before.sensor(name) != after.sensor(name)
-                )
             for seen in (before, after):
                 for name, reading in seen.sensors.items():
                     low, high = self.readings.get(name, (reading, reading))
                     self.readings[name] = (min(low, reading), max(high, reading))
-        self.changed = frozenset(changed)
-        """The names of the features and sensors that changed in some remembered instance."""
         self._parts = {
             action: [(frozenset(before.features), before.features, before.sensors) for before, _ in instances]
             for action, instances in self._by_action.items()
@@ -162,6 +154,21 @@ class NearestInstances:
 
     def __len__(self) -> int:
         return sum(len(instances) for instances in self._by_action.values())
+
+    @functools.cached_property
+    def changed(self) -> frozenset[str]:
+        """The names of the features and sensors that changed in some remembered instance (worked out on
+        first use: only a search for a condition goal asks)."""
+        changed: set[str] = set()
+        for instances in self._by_action.values():
+            for before, after in instances:
+                if before != after:
+                    changed.update(
+                        name
+                        for name in before.names() + after.names()
+                        if before.feature(name) != after.feature(name) or before.sensor(name) != after.sensor(name)
+                    )
+        return frozenset(changed)
 
     def nearest(self, action: str, observation: Observation) -> tuple[int, Instance] | None:
         """The instance of ``action`` whose "before" is nearest ``observation``, with its index among
