@@ -259,14 +259,15 @@ def report(results: list[dict[str, Any]], actions: int) -> str:
         "What limits it:",
         "",
         "- *Surprises recede* because a pair's dividing clause is consistent with every remembered instance of its "
-        "region, and a region no short clause divides becomes one probabilistic rule, never surprised again "
-        "(`docs/algorithm.md`, VI.E and VI.F).",
-        "- *A late surprise in the observed grid* is a state met for the first time, where the shortest clause "
-        "consistent with what was seen generalises wrongly.",
+        "region, a region no short clause divides becomes one probabilistic rule, never surprised again "
+        "(`docs/algorithm.md`, VI.E and VI.F), and exploration without a goal tries first the actions never tried "
+        "from the view, so the cases that could surprise come early (*Acting*).",
         "- *The rule count.* Creation makes a rule for each action, feature and its presence or absence whose "
-        "change is new to the model (six actions and six names in the box, 72 such rules before any split). "
-        "Most of the box's regions cannot be divided by six atoms of the camera's sizes and centroids, so they "
-        "end as probabilistic rules, one for each pair.",
+        "change is new to the model (six actions and six names in the box, 72 such experiments). Most of the "
+        "box's regions cannot be divided by six atoms of the camera's sizes and centroids; the probabilistic "
+        "rules of one experiment become one rule of their joint outcomes where those fit in four branches, so "
+        "most experiments end as one probabilistic rule. Each region the camera can divide adds a pair, and "
+        "without noise it can divide more: `box-quiet` holds more rules than `box`.",
         "- *Validated predictions and coverage* count deterministic rules only: a probabilistic rule states "
         "frequencies, and a rule of a pair predicts `P1 OR NOT P2`, which asserts no single change; coverage "
         "counts a change only where a rule's predictions have it as a conjunct. The floor predicts little in the "

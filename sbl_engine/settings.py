@@ -103,11 +103,12 @@ class PlanningSettings(_Section):
 
 
 class ActingSettings(_Section):
-    """What the robot does while a goal stands."""
+    """What the robot draws when it explores, and what it does while a goal stands."""
 
     explore_by: Literal["effect", "action"] = "effect"
-    """What exploration draws equally often: every group of actions with alike learned effects, leaving out any
-    action just tried in vain from the same view (effect); or every action, as the paper's robot (action)."""
+    """What exploration draws equally often: while a goal stands, every group of actions with alike learned
+    effects, leaving out any action just tried in vain from the same view, and without a goal the actions never
+    tried from the same view (effect); or every action, as the paper's robot (action)."""
     approach: Literal["in-view", "off"] = "in-view"
     """After a search that finds no plan, take the first step towards the forecast it estimated nearest the goal
     among those that keep the goal scene's features in view (in-view); or draw the action (off, the paper's)."""

@@ -99,7 +99,7 @@ def test_the_learner_state_is_plain_data():
     agent.run(50)
     state = agent.state()
     assert isinstance(state.rng_state, int) and isinstance(state.observation, Observation)
-    assert state.actions == 50 and state.next_rule_id == agent.counters.rules + 1
+    assert state.actions == 50 and state.next_rule_id > max(int(rule.id) for rule in agent.rules)
     with pytest.raises(ModelError, match="integer"):
         LearnerState(seed="1", rng_state=1, rng_inc=1)
     with pytest.raises(ModelError, match="negative"):

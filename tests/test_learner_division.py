@@ -100,3 +100,29 @@ def test_the_experience_keeps_distinct_instances_and_the_newest_last():
     assert list(experience) == [(NEAR, "A", NEAR), (FAR, "A", NEAR)]
     experience.record(FARTHER, "A", FAR)
     assert len(experience) == 2 and experience.recent(1) == ((FARTHER, "A", FAR),)
+
+
+def test_the_experience_knows_the_actions_tried_from_an_observation_until_they_are_forgotten():
+    experience = Experience(capacity=2)
+    experience.record(FAR, "A", NEAR)
+    experience.record(FAR, "B", FAR)
+    experience.record(FAR, "A", NEAR)
+    assert experience.tried(FAR) == {"A", "B"} and experience.tried(NEAR) == frozenset()
+    experience.record(NEAR, "A", NEAR)
+    assert experience.tried(FAR) == {"A"}
+    experience.record(NEAR, "B", NEAR)
+    assert experience.tried(FAR) == frozenset() and experience.tried(NEAR) == {"A", "B"}
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    st.lists(
+        st.tuples(st.sampled_from([NEAR, FAR, FARTHER]), st.sampled_from("AB"), st.sampled_from([NEAR, FAR])),
+        max_size=12,
+    ),
+    st.integers(1, 4),
+)
+def test_the_actions_tried_are_those_of_the_remembered_instances(instances, capacity):
+    experience = Experience(instances, capacity=capacity)
+    for observation in (NEAR, FAR, FARTHER):
+        assert experience.tried(observation) == {action for before, action, _ in experience if before == observation}

@@ -4,7 +4,6 @@ import math
 import subprocess
 import sys
 from collections import Counter
-from dataclasses import replace
 from typing import get_args
 
 import pytest
@@ -234,16 +233,19 @@ def chosen(agent, actions):
     return [e.action for _ in range(actions) for e in agent.step() if isinstance(e, ActionChosen)]
 
 
-def test_without_a_goal_the_switch_changes_nothing():
-    _, by_action = set_a(6)
-    _, by_effect_agent = set_a(6, explore_by="effect")
-    assert chosen(by_action, 150) == chosen(by_effect_agent, 150)
-    assert unsaid(by_action.to_model()) == unsaid(by_effect_agent.to_model())
-
-
-def unsaid(model):
-    """The model with its learner state's saved settings left out."""
-    return replace(model, learner=replace(model.learner, settings=None))
+@pytest.mark.parametrize("seed", [6, 7])
+def test_without_a_goal_only_drawing_by_effect_tries_first_what_was_never_tried_from_the_view(seed):
+    for explore_by, retries in (("action", True), ("effect", False)):
+        _, agent = set_a(seed, explore_by=explore_by)
+        tried: dict[Observation, set[str]] = {}
+        retried = False
+        for _ in range(150):
+            before = agent.observation
+            (action,) = chosen(agent, 1)
+            done = tried.setdefault(before, set())
+            retried |= action in done and not done >= set(agent.actions)
+            done.add(action)
+        assert retried is retries
 
 
 def drives(explore_by, seed):

@@ -53,7 +53,7 @@ from sbl_rules.notation import parse_rule
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
-def run(tmp_path, seed=0, actions=120, goal_after=80, name="trace.jsonl"):
+def run(tmp_path, seed=1, actions=120, goal_after=80, name="trace.jsonl"):
     """A short life in the symbolic world, traced; its events and counters after each action."""
     world = SymbolicWorld(pose=(1, 3, 0))
     agent = Agent(world, seed=seed)

@@ -105,8 +105,9 @@ class Agent:
     ``learner.reasons`` says how splitting and refinement choose their reason (``"evidence"``, the shortest
     clause that divides the last :data:`~.evidence.CAPACITY` distinct instances of the rule's region by
     outcome, a region no clause divides becoming probabilistic, :mod:`.division`; or the paper's ``"first"``).
-    ``acting.explore_by`` says what exploration draws equally often while a goal stands (every group of
-    actions with alike remembered effects, :mod:`.effects`, or every action); ``acting.approach`` whether a
+    ``acting.explore_by`` says what exploration draws equally often (while a goal stands every group of
+    actions with alike remembered effects, :mod:`.effects`, and without one the actions never tried from the
+    view, or every action); ``acting.approach`` whether a
     search that finds no plan is followed by the first step towards its nearest forecast that keeps the goal
     scene in view; ``acting.step_check`` whether a plan step is judged by the rules it relied on or by its
     forecast; ``acting.until`` whether a goal is reached only at the end of an action its plan chose (the
@@ -432,15 +433,19 @@ class Agent:
         return action, source, recommended, plan_step
 
     def _drawn(self) -> tuple[str, ...]:
-        """The actions exploration draws from uniformly: while a goal stands, if so set, by effect and
-        without those just tried in vain from this view (:func:`~.effects.futile`), unless all were."""
+        """The actions exploration draws from uniformly. Drawn by effect (the default): while a goal stands,
+        by effect and without those just tried in vain from this view (:func:`~.effects.futile`), unless all
+        were; without a goal, those never tried from this view, unless all were. Else every action."""
         experience = self._learner.experience
-        if self._explore_by == "effect" and self._goal is not None and experience is not None:
-            recent = experience.recent()
-            drawn = by_effect(self._actions, recent)
-            vain = futile(recent, self._observation, self._learner.priority, self._learner.significance)
-            return tuple(action for action in drawn if action not in vain) or drawn
-        return self._actions
+        if self._explore_by != "effect" or experience is None:
+            return self._actions
+        if self._goal is None:
+            tried = experience.tried(self._observation)
+            return tuple(action for action in self._actions if action not in tried) or self._actions
+        recent = experience.recent()
+        drawn = by_effect(self._actions, recent)
+        vain = futile(recent, self._observation, self._learner.priority, self._learner.significance)
+        return tuple(action for action in drawn if action not in vain) or drawn
 
     def _ensure_plan(self, step: int, before: Observation, events: list[Event]) -> None:
         if self._plan:

@@ -33,7 +33,7 @@ from sbl_rules.ops import Op
 from .abstraction import abstract_pair
 from .branching import Branching, add_branch, count_outcome, make_probabilistic, undivided
 from .creation import candidates
-from .division import Inseparable
+from .division import Inseparable, remembered
 from .events import (
     Event,
     NoChange,
@@ -49,6 +49,7 @@ from .events import (
 )
 from .evidence import Experience
 from .forgetting import Forgetting, counted, forget
+from .joint import joint, partner
 from .memory import Equivalence, RuleMemory
 from .priority import OperatorRecord
 from .refinement import refine_on_surprise
@@ -271,7 +272,28 @@ class Learner:
             self.memory.remove(other.id)
             removed.append(other.id)
         self.memory.replace(joined)
+        joined = self._joint(joined, (before, after), removed)
         return [RuleBranched(step, joined, joined.branches[-1].prediction, True, tuple(removed))]
+
+    def _joint(self, rule: Rule, instance: tuple[Observation, Observation], removed: list[str]) -> Rule:
+        """``rule``, or the rule of its joint outcomes with the probabilistic rule of its experiment
+        (:mod:`.joint`); the id of the rule that went is added to ``removed``."""
+        other = partner(rule, self.memory.rules()) if self.experience is not None else None
+        if other is None:
+            return rule
+        assert self.experience is not None
+        instances = remembered(rule.conditions, [rule, other], self.experience, instance)
+        bound = (self.branching or Branching()).max_branches
+        found = joint(rule, other, instances, bound, self.significance, _sensors(*instance))
+        if found is None:
+            return rule
+        if self.verify:
+            _verify_joint(rule, other, found)
+        gone = other if found.id == rule.id else rule
+        self.memory.remove(gone.id)
+        self.memory.replace(found)
+        removed.append(gone.id)
+        return found
 
     def _split(self, step: int, rule: Rule, before: Observation, after: Observation) -> list[Event]:
         result = split_on_surprise(
@@ -403,6 +425,13 @@ def _verify_joined(rule: Rule) -> None:
 
     sensors = _sensors(*(obs for obs in (rule.before_past, rule.after_past) if obs is not None))
     branches_identity(rule, sensors=sensors).raise_if_violated()
+
+
+def _verify_joint(first: Rule, second: Rule, rule: Rule) -> None:
+    from sbl_engine.prover.theorems import joint_identity
+
+    sensors = _sensors(*(obs for obs in (rule.before_past, rule.after_past) if obs is not None))
+    joint_identity(first, second, rule, sensors=sensors).raise_if_violated()
 
 
 def _verify_abstraction(pair: tuple[Rule, Rule], rule: Rule, before: Observation, after: Observation) -> None:

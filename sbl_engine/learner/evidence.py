@@ -15,7 +15,7 @@ robot has met once it has met them all.
 
 from __future__ import annotations
 
-from collections import OrderedDict
+from collections import Counter, OrderedDict
 from collections.abc import Iterable, Iterator
 
 from sbl_engine.semantics import holds
@@ -39,6 +39,7 @@ class Experience:
     def __init__(self, instances: Iterable[Instance] = (), capacity: int = CAPACITY) -> None:
         self.capacity = capacity
         self._instances: OrderedDict[Instance, None] = OrderedDict()
+        self._tried: dict[Observation, Counter[str]] = {}
         for instance in instances:
             self.record(*instance)
 
@@ -58,8 +59,19 @@ class Experience:
             self._instances.move_to_end(instance)
             return
         self._instances[instance] = None
+        self._tried.setdefault(before, Counter())[action] += 1
         if len(self._instances) > self.capacity:
-            self._instances.popitem(last=False)
+            (oldest, done, _), _ = self._instances.popitem(last=False)
+            actions = self._tried[oldest]
+            actions[done] -= 1
+            if not actions[done]:
+                del actions[done]
+                if not actions:
+                    del self._tried[oldest]
+
+    def tried(self, observation: Observation) -> frozenset[str]:
+        """The actions of the remembered instances that began at ``observation``."""
+        return frozenset(self._tried.get(observation, ()))
 
     def recent(self, count: int = RECENT) -> tuple[Instance, ...]:
         """The ``count`` most recent instances, oldest first."""

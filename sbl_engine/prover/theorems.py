@@ -39,7 +39,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 from sbl_engine.semantics import holds_on_pair
-from sbl_rules import Not, Or, Problem, Rule, SblError, WorldModel
+from sbl_rules import And, Not, Or, Problem, Rule, SblError, WorldModel
 
 from ..logic import intersection, prediction_difference
 from .formula import AllOf, Formula, Neg, disjointness, equivalence, implication
@@ -56,6 +56,7 @@ __all__ = [
     "branches_formula",
     "branches_identity",
     "check_model",
+    "joint_identity",
     "model_problems",
     "pair_formula",
     "pair_identity",
@@ -388,6 +389,31 @@ def branch_identity(old: Rule, new: Rule, *, sensors: Iterable[str] = ()) -> Ver
         ),
     ]
     return _judge("branch_identity", (new.id,), structural, parts, sensors)
+
+
+def joint_identity(first: Rule, second: Rule, joined: Rule, *, sensors: Iterable[str] = ()) -> Verdict:
+    """Two probabilistic rules of one experiment joined into one are sound.
+
+    ``joined`` satisfies :func:`branches_identity`, keeps the conditions and
+    action of both, and predicts exactly what both predicted:
+    ``joined.predictions ≡ first.predictions ∧ second.predictions``.
+    """
+    structural = [
+        *_branches_structure(joined),
+        (
+            first.conditions == second.conditions == joined.conditions
+            and first.action == second.action == joined.action,
+            f"{_rules(first, second)} and rule {joined.id} differ in conditions or action",
+        ),
+    ]
+    parts = [
+        *_branches_parts(joined),
+        _Part(
+            equivalence(joined.predictions, And(first.predictions, second.predictions)),
+            f"rule {joined.id} does not predict exactly what {_rules(first, second)} predicted",
+        ),
+    ]
+    return _judge("joint_identity", (joined.id, first.id, second.id), structural, parts, sensors)
 
 
 def check_model(model: WorldModel, *, sensors: Iterable[str] = ()) -> list[Verdict]:
