@@ -272,6 +272,13 @@ def report(results: list[dict[str, Any]], actions: int) -> str:
         "frequencies, and a rule of a pair predicts `P1 OR NOT P2`, which asserts no single change; coverage "
         "counts a change only where a rule's predictions have it as a conjunct. The floor predicts little in the "
         "box because exact observations seldom recur there.",
+        "- *What an experiment predicts is what its first instance showed.* Creation records the change the "
+        "priority puts first, a centroid's shift before a change of size, and while that rule is selected no "
+        "other rule of its action and feature is made (`docs/algorithm.md`, VI.C and VII.I). In the box a step "
+        "forward moves the floor's centroid by a pixel or two either way, and that shift is what the rule of "
+        "the floor and `FORWARD` first records; no feature of the view says which way it goes, and the "
+        "experiment ends as a probabilistic rule of the shift, while the floor shrinks on nearly every step "
+        "forward (in 92 % of the 152 that `box-quiet`'s seed 2 remembers at the end).",
         "",
     ]
     for world in WORLDS:

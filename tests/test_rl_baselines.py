@@ -171,6 +171,16 @@ def test_when_the_methods_ran_different_seeds_the_ratios_are_over_the_seeds_both
     assert markdown(report).startswith("Seeds SBL 0-1, PPO 0-2 (each ratio over the seeds both ran); RL budget")
 
 
+def test_with_several_environments_the_seeds_are_listed_for_each():
+    other = [{**_run(method, seed, 10, 100, 100), "env": "F"} for method in ("sbl", "ppo") for seed in (0, 1, 2, 5)]
+    report = {**REPORT, "runs": [*REPORT["runs"], _run("ppo", 2, 9000, 9000, 9000), *other]}
+    assert markdown(report).startswith(
+        "Seeds E: SBL 0-1, PPO 0-2; F: 0-2, 5 (each ratio over the seeds both ran); RL budget"
+    )
+    same = {**REPORT, "runs": [*REPORT["runs"], *(run for run in other if run["seed"] < 2)]}
+    assert markdown(same).startswith("Seeds 0-1; RL budget")
+
+
 def test_the_seed_by_seed_ratio_takes_the_median_over_the_seeds_both_reached():
     sbl = [_run("sbl", 0, 10, 100, 100), _run("sbl", 1, 10, None, 100), _run("sbl", 2, 10, 50, 100)]
     ppo = [_run("ppo", 0, 10, 1000, 1000), _run("ppo", 1, 10, 500, 500), _run("ppo", 2, 10, 400, 400)]

@@ -126,18 +126,8 @@ def _ratio(rl: list[dict[str, Any]], sbl: list[dict[str, Any]], key: str) -> str
 def markdown(report: dict[str, Any]) -> str:
     """The report's table in Markdown, with the settings it was made with."""
     settings = report["settings"]
-    by_method = {
-        method: _seeds(sorted({run["seed"] for run in report["runs"] if run["method"] == method}))
-        for method in METHODS
-        if any(run["method"] == method for run in report["runs"])
-    }
-    if len(set(by_method.values())) <= 1:
-        seeds = f"Seeds {_seeds(sorted({run['seed'] for run in report['runs']}))}"
-    else:
-        listed = ", ".join(f"{_NAMES[method]} {ran}" for method, ran in by_method.items())
-        seeds = f"Seeds {listed} (each ratio over the seeds both ran)"
     lines = [
-        f"{seeds}; RL budget {settings['budget']:,} environment steps, SBL budget "
+        f"{_seeds_ran(report['runs'])}; RL budget {settings['budget']:,} environment steps, SBL budget "
         f"{settings['sbl_budget']:,} actions; success rate {settings['rate']:.0%} over the last "
         f"{settings['window']} episodes.",
         "",
@@ -228,7 +218,37 @@ def _number(value: float) -> str:
     return f"{value:,.0f}" if value >= 100 else f"{value:.3g}"
 
 
+def _seeds_ran(runs: list[dict[str, Any]]) -> str:
+    """The seeds the runs cover: one range when every environment and method ran the same, else each
+    method's (and, with more than one environment, each environment's)."""
+    envs = list(dict.fromkeys(run["env"] for run in runs))
+    ran = {
+        env: {
+            method: _seeds(sorted({run["seed"] for run in runs if run["env"] == env and run["method"] == method}))
+            for method in METHODS
+            if any(run["env"] == env and run["method"] == method for run in runs)
+        }
+        for env in envs
+    }
+    if len({seeds for methods in ran.values() for seeds in methods.values()}) <= 1:
+        return f"Seeds {_seeds(sorted({run['seed'] for run in runs}))}"
+    parts = []
+    for env, methods in ran.items():
+        listed = (
+            next(iter(methods.values()))
+            if len(set(methods.values())) == 1
+            else ", ".join(f"{_NAMES[method]} {seeds}" for method, seeds in methods.items())
+        )
+        parts.append(listed if len(envs) == 1 else f"{env}: {listed}")
+    return f"Seeds {'; '.join(parts)} (each ratio over the seeds both ran)"
+
+
 def _seeds(seeds: list[int]) -> str:
-    if seeds and seeds == list(range(seeds[0], seeds[0] + len(seeds))):
-        return f"{seeds[0]}-{seeds[-1]}" if len(seeds) > 1 else str(seeds[0])
-    return ", ".join(map(str, seeds))
+    """Sorted seeds as ranges: ``0-8, 12-14``."""
+    spans: list[list[int]] = []
+    for seed in seeds:
+        if spans and seed == spans[-1][1] + 1:
+            spans[-1][1] = seed
+        else:
+            spans.append([seed, seed])
+    return ", ".join(f"{first}-{last}" if last > first else str(first) for first, last in spans)
