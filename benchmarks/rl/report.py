@@ -221,14 +221,12 @@ def _number(value: float) -> str:
 def _seeds_ran(runs: list[dict[str, Any]]) -> str:
     """The seeds the runs cover: one range when every environment and method ran the same, else each
     method's (and, with more than one environment, each environment's)."""
-    envs = list(dict.fromkeys(run["env"] for run in runs))
+    found: dict[str, dict[str, set[int]]] = {}
+    for run in runs:
+        found.setdefault(run["env"], {}).setdefault(run["method"], set()).add(run["seed"])
     ran = {
-        env: {
-            method: _seeds(sorted({run["seed"] for run in runs if run["env"] == env and run["method"] == method}))
-            for method in METHODS
-            if any(run["env"] == env and run["method"] == method for run in runs)
-        }
-        for env in envs
+        env: {method: _seeds(sorted(by_method[method])) for method in METHODS if method in by_method}
+        for env, by_method in found.items()
     }
     if len({seeds for methods in ran.values() for seeds in methods.values()}) <= 1:
         return f"Seeds {_seeds(sorted({run['seed'] for run in runs}))}"
@@ -239,7 +237,7 @@ def _seeds_ran(runs: list[dict[str, Any]]) -> str:
             if len(set(methods.values())) == 1
             else ", ".join(f"{_NAMES[method]} {seeds}" for method, seeds in methods.items())
         )
-        parts.append(listed if len(envs) == 1 else f"{env}: {listed}")
+        parts.append(listed if len(ran) == 1 else f"{env}: {listed}")
     return f"Seeds {'; '.join(parts)} (each ratio over the seeds both ran)"
 
 
